@@ -12,6 +12,8 @@
 // fail the input checks get a "skipped" line with the reason), then a summary
 // table.  Single-threaded.
 
+#include "benchmark_support.h"
+
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 
@@ -21,22 +23,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <dirent.h>
 #include <string>
 #include <vector>
-
-#ifndef REEB_SKELETON_SHARED_DIR
-#define REEB_SKELETON_SHARED_DIR ""
-#endif
-#ifndef REEB_SKELETON_BUILD_TYPE
-#define REEB_SKELETON_BUILD_TYPE "unknown"
-#endif
-#ifndef REEB_SKELETON_CXX_FLAGS
-#define REEB_SKELETON_CXX_FLAGS "unknown"
-#endif
-#ifndef REEB_SKELETON_CXX_COMPILER
-#define REEB_SKELETON_CXX_COMPILER __VERSION__
-#endif
 
 namespace {
 
@@ -75,30 +63,6 @@ double total(const std::vector<std::pair<std::string, double> >& t)
   return s;
 }
 
-std::vector<std::string> off_files(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if(DIR* d = opendir(dir.c_str())) {
-    while(dirent* e = readdir(d)) {
-      const std::string f = e->d_name;
-      if(f.size() > 4 && f.compare(f.size() - 4, 4, ".off") == 0) out.push_back(f);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string json_escape(const std::string& text)
-{
-  std::string out;
-  for(char c : text) {
-    if(c == '"' || c == '\\') out += '\\';
-    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-  }
-  return out;
-}
-
 bool run(const std::string& dir, const std::string& file, Row& row)
 {
   Mesh m;
@@ -106,7 +70,7 @@ bool run(const std::string& dir, const std::string& file, Row& row)
     RS::IO::read_mesh(dir + "/" + file, m);
   } catch(const RS::Bad_input& e) {
     std::printf("{\"bench\":\"constriction_table\",\"mesh\":\"%s\",\"skipped\":\"%s\"}\n", file.c_str(),
-                json_escape(e.what()).c_str());
+                RS::benchmark::json_escape(e.what()).c_str());
     std::fflush(stdout);
     return false;
   }
@@ -150,10 +114,9 @@ bool run(const std::string& dir, const std::string& file, Row& row)
 int main(int argc, char** argv)
 {
   const std::string shared = argc > 1 ? argv[1] : REEB_SKELETON_SHARED_DIR;
-  std::printf("{\"bench\":\"build\",\"type\":\"%s\",\"flags\":\"%s\",\"compiler\":\"%s\"}\n", REEB_SKELETON_BUILD_TYPE,
-              REEB_SKELETON_CXX_FLAGS, REEB_SKELETON_CXX_COMPILER);
+  RS::benchmark::print_build_line();
   const std::string dir = shared + "/articulated";
-  const std::vector<std::string> files = off_files(dir);
+  const std::vector<std::string> files = RS::benchmark::mesh_files_in(dir, false);
   if(files.empty()) {
     std::printf("# no meshes in '%s': skipped (pass the shared data directory as argv[1])\n", dir.c_str());
     return 0;

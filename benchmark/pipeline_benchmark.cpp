@@ -16,6 +16,8 @@
 // "compute" the same without the read.
 // Single-threaded: every figure is one core.
 
+#include "benchmark_support.h"
+
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
 
@@ -32,7 +34,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <dirent.h>
 #include <string>
 #include <vector>
 
@@ -141,21 +142,6 @@ void benchmark(const std::string& name, const std::string& path)
   std::fflush(stdout);
 }
 
-std::vector<std::string> files_in(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if(DIR* d = opendir(dir.c_str())) {
-    while(dirent* e = readdir(d)) {
-      const std::string f = e->d_name;
-      if(f.size() > 4 && (f.compare(f.size() - 4, 4, ".off") == 0 || f.compare(f.size() - 4, 4, ".ply") == 0))
-        out.push_back(f);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -167,8 +153,7 @@ int main(int argc, char** argv)
     if(a == "--quick") quick = true;
     else shared = a;
   }
-  std::printf("{\"bench\":\"build\",\"type\":\"%s\",\"flags\":\"%s\",\"compiler\":\"%s\"}\n", REEB_SKELETON_BUILD_TYPE,
-              REEB_SKELETON_CXX_FLAGS, REEB_SKELETON_CXX_COMPILER);
+  RS::benchmark::print_build_line();
 
   // The procedural series: one shape at three sizes, read back from OFF.
   const std::vector<std::size_t> resolutions = quick ? std::vector<std::size_t>{72, 229}
@@ -181,6 +166,6 @@ int main(int argc, char** argv)
   }
   for(const char* category : {"articulated", "topology", "segmentation/off", "cad", "large"}) {
     const std::string dir = shared + "/" + category;
-    for(const std::string& f : files_in(dir)) benchmark(std::string(category) + "/" + f, dir + "/" + f);
+    for(const std::string& f : RS::benchmark::mesh_files_in(dir)) benchmark(std::string(category) + "/" + f, dir + "/" + f);
   }
 }

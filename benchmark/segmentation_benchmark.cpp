@@ -10,6 +10,8 @@
 // SHARED_DIR defaults to the CMake cache variable REEB_SKELETON_SHARED_DIR.
 // Output: one JSON line per model and method, then a summary table.
 
+#include "benchmark_support.h"
+
 #include <Reeb_skeleton/Segmentation/segmentation_metrics.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 
@@ -36,19 +38,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#ifndef REEB_SKELETON_SHARED_DIR
-#define REEB_SKELETON_SHARED_DIR ""
-#endif
-#ifndef REEB_SKELETON_BUILD_TYPE
-#define REEB_SKELETON_BUILD_TYPE "unknown"
-#endif
-#ifndef REEB_SKELETON_CXX_FLAGS
-#define REEB_SKELETON_CXX_FLAGS "unknown"
-#endif
-#ifndef REEB_SKELETON_CXX_COMPILER
-#define REEB_SKELETON_CXX_COMPILER __VERSION__
-#endif
 
 namespace {
 
@@ -123,17 +112,6 @@ bool read_seg(const fs::path& file, std::size_t faces, std::vector<long>& labels
 std::size_t count_segments(const std::vector<std::size_t>& labels)
 {
   return std::set<std::size_t>(labels.begin(), labels.end()).size();
-}
-
-std::string json_escape(const std::string& text)
-{
-  std::string out;
-  for(char c : text) {
-    if(c == '"' || c == '\\') out += '\\';
-    if(static_cast<unsigned char>(c) < 0x20) c = ' ';
-    out += c;
-  }
-  return out;
 }
 
 std::string number(double x)
@@ -328,7 +306,7 @@ int main(int argc, char** argv)
       scores.push_back(s);
     } catch(const std::exception& e) {
       std::cout << "{\"bench\":\"segmentation\",\"model\":\"" << model << "\",\"method\":\"tierny\",\"error\":\""
-                << json_escape(e.what()) << "\"}" << std::endl;
+                << RS::benchmark::json_escape(e.what()) << "\"}" << std::endl;
     }
 
     // (b) the peer: CGAL's Shape Diameter Function segmentation, default parameters.
@@ -346,7 +324,7 @@ int main(int argc, char** argv)
       scores.push_back(s);
     } catch(const std::exception& e) {
       std::cout << "{\"bench\":\"segmentation\",\"model\":\"" << model << "\",\"method\":\"sdf\",\"error\":\""
-                << json_escape(e.what()) << "\"}" << std::endl;
+                << RS::benchmark::json_escape(e.what()) << "\"}" << std::endl;
     }
 
     // Reference row: each human segmentation scored against the others

@@ -25,6 +25,8 @@
 // depends on the connectivity and the feature points only.
 // Single-threaded: every figure is one core.
 
+#include "benchmark_support.h"
+
 #include "../tools/composition.h"
 #include "../tools/mesh_summary.h"
 #include "mesh_transforms.h"
@@ -40,7 +42,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <dirent.h>
 #include <map>
 #include <string>
 #include <vector>
@@ -207,21 +208,6 @@ void benchmark(const std::string& name, const std::string& path, std::size_t exa
   rows.push_back(std::move(row));
 }
 
-std::vector<std::string> files_in(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if(DIR* d = opendir(dir.c_str())) {
-    while(dirent* e = readdir(d)) {
-      const std::string f = e->d_name;
-      if(f.size() > 4 && (f.compare(f.size() - 4, 4, ".off") == 0 || f.compare(f.size() - 4, 4, ".ply") == 0))
-        out.push_back(f);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 void print_tables(const std::vector<Mesh_row>& rows)
 {
   std::printf("\n| composition (features/distance/graph) | meshes | cycles = genus | rigid: identical | "
@@ -297,12 +283,11 @@ int main(int argc, char** argv)
     else if(a == "--only" && i + 1 < argc) only = argv[++i];
     else shared = a;
   }
-  std::printf("{\"bench\":\"build\",\"type\":\"%s\",\"flags\":\"%s\",\"compiler\":\"%s\"}\n", REEB_SKELETON_BUILD_TYPE,
-              REEB_SKELETON_CXX_FLAGS, REEB_SKELETON_CXX_COMPILER);
+  RS::benchmark::print_build_line();
   std::vector<Mesh_row> rows;
   for(const char* category : {"articulated", "topology"}) {
     const std::string dir = shared + "/" + category;
-    for(const std::string& f : files_in(dir)) {
+    for(const std::string& f : RS::benchmark::mesh_files_in(dir)) {
       const std::string name = std::string(category) + "/" + f;
       if(!only.empty() && name.find(only) == std::string::npos) continue;
       benchmark(name, dir + "/" + f, exact_max, rows);

@@ -77,10 +77,10 @@ private:
       Vec3 k = {{0., 0., 0.}};
       for(index j = t.face_begin[v]; j < t.face_begin[v + 1]; ++j) {
         const index f = t.faces_around[j];
-        const int c = t.corner(f, v);
+        const auto qr_index = t.after(f, v);
         const Vec3& p = a.point[v];
-        const Vec3& q = a.point[t.vertex[f][(c + 1) % 3]];
-        const Vec3& r = a.point[t.vertex[f][(c + 2) % 3]];
+        const Vec3& q = a.point[qr_index[0]];
+        const Vec3& r = a.point[qr_index[1]];
         const Vec3 pq = q - p, pr = r - p, qr = r - q;
         const double twice_area = norm(cross(pq, pr));
         const double cot_q = -dot(pq, qr) / twice_area, cot_r = dot(pr, qr) / twice_area;

@@ -62,6 +62,12 @@ struct Triangle_arrays
   index number_of_faces() const { return index(vertex.size()); }
   /// Position (0, 1 or 2) of `v` in face `f`.
   int corner(index f, index v) const { return vertex[f][0] == v ? 0 : (vertex[f][1] == v ? 1 : 2); }
+  /// The other two vertices of `f` after `v`, counter-clockwise.
+  std::array<index, 2> after(index f, index v) const
+  {
+    const int c = corner(f, v);
+    return {{vertex[f][(c + 1) % 3], vertex[f][(c + 2) % 3]}};
+  }
 };
 
 /// The real faces of `a` (those without virtual vertex).
@@ -146,10 +152,10 @@ inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arra
   for(index v = 0; v < n; ++v) {
     for(index j = t.face_begin[v]; j < t.face_begin[v + 1]; ++j) {
       const index f = t.faces_around[j];
-      const int c = t.corner(f, v);
+      const auto qr_index = t.after(f, v);
       const Vec3& p = a.point[v];
-      const Vec3& q = a.point[t.vertex[f][(c + 1) % 3]];
-      const Vec3& r = a.point[t.vertex[f][(c + 2) % 3]];
+      const Vec3& q = a.point[qr_index[0]];
+      const Vec3& r = a.point[qr_index[1]];
       const Vec3 pq = q - p, pr = r - p, qr = r - q;
       const Vec3 n2 = cross(pq, pr); // twice the area, along the face normal
       const double twice_area = norm(n2);
