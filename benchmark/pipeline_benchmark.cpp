@@ -14,7 +14,8 @@
 //    "pipeline_per_nlogn_ns":...,"compute_per_nlogn_ns":...,"bgl_over_array_dijkstra":...}
 // "pipeline" is read + feature points + mapping function + sweep + graph;
 // "compute" the same without the read.
-// Single-threaded: every figure is one core.
+// Single-threaded: every figure is one core.  Below 200k vertices every time
+// is the best of three runs.
 
 #include "benchmark_support.h"
 
@@ -31,9 +32,11 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,20 @@ double stage(const std::vector<std::pair<std::string, double> >& timings, const 
   for(const auto& t : timings)
     if(t.first == name) return t.second;
   return 0.;
+}
+
+/// Every stage's best time over `runs` runs of `run()` (the result of the
+/// first run, with those times): a stage of a few milliseconds is at the mercy
+/// of the scheduler, and the ratios below compare such stages.
+template <class Run>
+auto best_of(int runs, Run run) -> decltype(run())
+{
+  auto best = run();
+  for(int i = 1; i < runs; ++i) {
+    const auto r = run();
+    for(auto& t : best.timings) t.second = std::min(t.second, stage(r.timings, t.first));
+  }
+  return best;
 }
 
 /// BGL's Dijkstra on the Surface_mesh itself, from the same sources: the
@@ -97,7 +114,9 @@ void benchmark(const std::string& name, const std::string& path)
   line(name, m, "read", read);
 
   // The pipeline: feature points, mapping function, sweep, graph.
-  const auto plain = RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false));
+  const int runs = num_vertices(m) > 200000 ? 1 : 3;
+  const auto plain =
+    best_of(runs, [&] { return RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false)); });
   for(const auto& t : plain.timings) line(name, m, t.first, t.second);
   const double sweep_graph = stage(plain.timings, "sweep") + stage(plain.timings, "output");
   double pipeline = read;
@@ -111,7 +130,7 @@ void benchmark(const std::string& name, const std::string& path)
   // The enhanced skeleton: curvature, sweep with contour records, refinement.
   // "refinement" is what the constriction analysis adds to the sweep: the
   // recording of every contour during the sweep, and the constriction stage.
-  const auto refined = RS::enhanced_topological_skeleton(m);
+  const auto refined = best_of(runs, [&] { return RS::enhanced_topological_skeleton(m); });
   const double curvature = stage(refined.timings, "curvature");
   const double refinement = stage(refined.timings, "constrictions") +
                             std::max(0., stage(refined.timings, "sweep") - stage(plain.timings, "sweep"));
@@ -125,11 +144,15 @@ void benchmark(const std::string& name, const std::string& path)
   std::vector<RS::internal::Mesh_arrays::index> sources;
   for(auto v : plain.feature_points) sources.push_back(RS::internal::Mesh_arrays::index(std::size_t(v)));
   std::vector<double> d;
-  double t = now();
-  RS::internal::edge_dijkstra(a, sources, d);
-  const double dijkstra = now() - t;
+  double dijkstra = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < runs; ++i) {
+    const double t = now();
+    RS::internal::edge_dijkstra(a, sources, d);
+    dijkstra = std::min(dijkstra, now() - t);
+  }
   line(name, m, "baseline_dijkstra", dijkstra);
-  const double bgl = bgl_dijkstra(m, plain.feature_points);
+  double bgl = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < runs; ++i) bgl = std::min(bgl, bgl_dijkstra(m, plain.feature_points));
   line(name, m, "baseline_bgl_dijkstra", bgl);
 
   const double n = double(num_vertices(m));

@@ -100,13 +100,17 @@ public:
   typedef typename Moment::value_type Moment_value;
 
   /// `track_simplicity = false` skips the bookkeeping behind `is_simple()`
-  /// (about a third of the sweep's time) when no visitor asks for it.
+  /// (a few per cent of the sweep's time) when no visitor asks for it.
   Contour_sweep_engine(const Mesh_arrays& a, const std::vector<double>& f, Moment moment = Moment(),
                        bool track_simplicity = true)
     : a_(a), f_(f), moment_(std::move(moment)), track_simplicity_(track_simplicity),
       visited_(a.number_of_vertices, 0), in_front_(a.number_of_vertices, 0),
       label_(a.number_of_halfedges(), -1), irregular_edge_(a.number_of_halfedges(), 0)
   {
+    if(track_simplicity_) {
+      runs_.assign(a.number_of_vertices, 0);
+      link_visited_.assign(a.number_of_vertices, 0);
+    }
     CGAL_precondition(f.size() >= std::size_t(a.number_of_real_vertices));
   }
 
@@ -245,29 +249,26 @@ private:
     label_[h] = to;
   }
 
-  /// Number of maximal runs of visited vertices in the (cyclic) link of v.
-  index visited_arcs(index v) const
+  /// Keeps `runs_[u]`, the number of maximal runs of visited vertices in the
+  /// cyclic link of the unvisited real vertex u, when its neighbour v (edge
+  /// `h` = v -> u) has just been visited, and re-marks the crossing edges into
+  /// u when u is or was irregular (touched along two or more runs).  The two
+  /// neighbours of v in u's link decide: neither visited, a run is born; both,
+  /// two runs merge, unless the link is now full and the run closes on itself;
+  /// one, a run grows.  O(1) per edge, where walking u's link would cost
+  /// O(deg u) per edge and O(deg^2) per swept vertex.
+  void update_regularity(index u, index h)
   {
-    const index* b = a_.out_halfedges_begin(v);
-    const index* e = a_.out_halfedges_end(v);
-    index runs = 0;
-    bool prev = visited_[a_.target[*(e - 1)]] != 0;
-    for(const index* h = b; h != e; ++h) {
-      const bool cur = visited_[a_.target[*h]] != 0;
-      if(cur && !prev) ++runs;
-      prev = cur;
-    }
-    if(runs == 0 && prev) runs = 1; // the whole link is visited
-    return runs;
-  }
-
-  /// Recomputes whether the crossing edges into the unvisited real vertex u
-  /// are irregular (u touched along two or more arcs) and updates the counts.
-  void update_regularity(index u)
-  {
-    const char irr = visited_arcs(u) >= 2 ? 1 : 0;
-    for(const index* h = a_.out_halfedges_begin(u); h != a_.out_halfedges_end(u); ++h) {
-      const index in = *h ^ 1; // x -> u
+    const index x = a_.target[a_.next[h]];     // face (v, u, x)
+    const index w = a_.target[a_.next[h ^ 1]]; // face (u, v, w)
+    const bool was_irregular = runs_[u] >= 2;
+    ++link_visited_[u];
+    if(!visited_[w] && !visited_[x]) ++runs_[u];
+    else if(visited_[w] && visited_[x] && link_visited_[u] < a_.degree(u)) --runs_[u];
+    const char irr = runs_[u] >= 2 ? 1 : 0;
+    if(!irr && !was_irregular) return; // the usual case: the new edges into u are regular
+    for(const index* g = a_.out_halfedges_begin(u); g != a_.out_halfedges_end(u); ++g) {
+      const index in = *g ^ 1; // y -> u
       if(label_[in] == -1 || irregular_edge_[in] == irr) continue;
       irregular_[find(label_[in])] += irr ? 1 : -1;
       irregular_edge_[in] = irr;
@@ -420,7 +421,7 @@ private:
     for(index i = 0; i < deg; ++i) {
       const index u = a_.target[b[i]];
       if(visited_[u] || a_.is_virtual(u)) continue;
-      if(track_simplicity_) update_regularity(u);
+      if(track_simplicity_) update_regularity(u, b[i]);
       push(u);
     }
   }
@@ -434,6 +435,7 @@ private:
   std::vector<char> irregular_edge_;
   mutable std::vector<index> parent_;
   std::vector<index> size_, irregular_;
+  std::vector<index> runs_, link_visited_; // per vertex, with track_simplicity
   std::vector<Moment_value> sum_;
   std::vector<index> component_, order_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap_;
