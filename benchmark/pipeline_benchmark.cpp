@@ -132,11 +132,13 @@ void benchmark(const std::string& name, const std::string& path)
   // recording of every contour during the sweep, and the constriction stage.
   const auto refined = best_of(runs, [&] { return RS::enhanced_topological_skeleton(m); });
   const double curvature = stage(refined.timings, "curvature");
-  const double refinement = stage(refined.timings, "constrictions") +
-                            std::max(0., stage(refined.timings, "sweep") - stage(plain.timings, "sweep"));
+  const double recording = std::max(0., stage(refined.timings, "sweep") - stage(plain.timings, "sweep"));
+  const double refinement = stage(refined.timings, "constrictions") + recording;
   line(name, m, "curvature", curvature);
   line(name, m, "refinement", refinement,
-       ",\"constrictions\":" + std::to_string(refined.constrictions.size()) +
+       ",\"contour_recording\":" + std::to_string(recording) +
+         ",\"constriction_stage\":" + std::to_string(stage(refined.timings, "constrictions")) +
+         ",\"constrictions\":" + std::to_string(refined.constrictions.size()) +
          ",\"parts\":" + std::to_string(num_vertices(refined.skeleton)));
 
   // Baselines: one multi-source Dijkstra from the feature points.

@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -80,30 +81,27 @@ inline Triangle_arrays make_triangle_arrays(const Mesh_arrays& a)
   t.number_of_vertices = n;
   t.number_of_edges = nh / 2;
 
-  // Collect each real face once, rotated so that its smallest vertex comes first.
-  std::vector<std::array<index, 3> > first_halfedge; // per face, the halfedge of each side
-  std::vector<char> seen(nh, 0);
-  for(index h = 0; h < nh; ++h) {
-    if(seen[h]) continue;
-    const index h1 = a.next[h], h2 = a.next[h1];
-    seen[h] = seen[h1] = seen[h2] = 1;
-    std::array<index, 3> hs = {{h, h1, h2}};
-    std::array<index, 3> vs = {{a.source(h), a.source(h1), a.source(h2)}};
-    if(a.is_virtual(vs[0]) || a.is_virtual(vs[1]) || a.is_virtual(vs[2])) continue;
-    const int m = int(std::min_element(vs.begin(), vs.end()) - vs.begin());
-    std::rotate(vs.begin(), vs.begin() + m, vs.end());
-    std::rotate(hs.begin(), hs.begin() + m, hs.end());
-    t.vertex.push_back(vs);
-    first_halfedge.push_back(hs);
+  // Each real face once, as (smallest vertex, next, next) counter-clockwise,
+  // in lexicographic order: enumerated from its smallest vertex, by
+  // increasing vertex, and sorted within a vertex's own few faces (a global
+  // sort of the faces cost three quarters of the curvature stage).
+  const index nf_estimate = index(nh / 3);
+  t.vertex.reserve(nf_estimate);
+  std::vector<std::array<index, 3> > hs;
+  hs.reserve(nf_estimate);
+  std::vector<std::pair<std::array<index, 3>, std::array<index, 3> > > own; // faces of v: (vertices, halfedges)
+  for(index v = 0; v < n; ++v) {
+    own.clear();
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index h1 = a.next[*h], h2 = a.next[h1];
+      const index u = a.target[*h], w = a.target[h1];
+      if(a.is_virtual(u) || a.is_virtual(w) || !(v < u && v < w)) continue;
+      own.push_back({{{v, u, w}}, {{*h, h1, h2}}});
+    }
+    std::sort(own.begin(), own.end());
+    for(const auto& f : own) t.vertex.push_back(f.first), hs.push_back(f.second);
   }
-  std::vector<index> order(t.vertex.size());
-  std::iota(order.begin(), order.end(), index(0));
-  std::sort(order.begin(), order.end(), [&](index x, index y) { return t.vertex[x] < t.vertex[y]; });
-
-  const index nf = index(order.size());
-  std::vector<std::array<index, 3> > vs(nf), hs(nf);
-  for(index f = 0; f < nf; ++f) vs[f] = t.vertex[order[f]], hs[f] = first_halfedge[order[f]];
-  t.vertex.swap(vs);
+  const index nf = index(t.vertex.size());
 
   std::vector<index> face_of(nh, -1);
   for(index f = 0; f < nf; ++f)
@@ -119,6 +117,7 @@ inline Triangle_arrays make_triangle_arrays(const Mesh_arrays& a)
   // Faces around each vertex: the face of each outgoing halfedge, in rotation order.
   t.face_begin.assign(n + 1, 0);
   t.on_boundary.assign(n, 0);
+  t.faces_around.reserve(3 * std::size_t(nf));
   for(index v = 0; v < n; ++v) {
     t.face_begin[v] = index(t.faces_around.size());
     for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {

@@ -40,11 +40,9 @@ std::vector<double> vertex_curvature(const Mesh_context<TriangleMesh>& ctx, cons
   auto&& p = parameters::get_parameter_reference(np, internal_np::curvature_policy);
   typedef std::remove_cv_t<std::remove_reference_t<decltype(p)> > P;
   if constexpr(std::is_same<P, CGAL::internal_np::Param_not_found>::value) {
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                get_const_property_map(CGAL::vertex_point, ctx.tm));
-    Gaussian_curvature<TriangleMesh> gaussian(ctx.tm, parameters::vertex_point_map(vpm));
+    // The context's arrays were built from the same vertex point map: reuse
+    // them rather than copying the mesh a second time.
+    Gaussian_curvature<TriangleMesh> gaussian(ctx.tm, ctx.arrays);
     gaussian(map);
   } else {
     p(map);
