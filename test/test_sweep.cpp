@@ -4,6 +4,9 @@
 // The contour sweep engine on small hand-made meshes whose event sequence is
 // known, and its topological guarantee on random functions.
 
+// The engine checks its incremental bookkeeping against brute force here.
+#define REEB_SKELETON_CHECK_SWEEP_INVARIANTS
+
 #include <Reeb_skeleton/Sweep/contour_sweep.h>
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
 #include <Reeb_skeleton/skeleton_topology.h>
@@ -213,6 +216,39 @@ TEST_CASE("dual Reeb graph of random functions has genus cycles", "[sweep]")
       }
       m.remove_property_map(f);
       m.remove_property_map(node);
+    }
+  }
+}
+
+/// Counts the contours met at every swept vertex and the simple ones.
+struct Simplicity_counter : RS::Default_contour_sweep_visitor
+{
+  std::size_t simple = 0, examined = 0;
+  template <class E>
+  void examine_vertex(vertex_descriptor, const std::vector<RS::internal::Mesh_arrays::index>& cs, const E& e)
+  {
+    for(auto c : cs) simple += e.is_simple(c) ? 1 : 0, ++examined;
+  }
+};
+
+TEST_CASE("the incremental link runs behind is_simple agree with a walk over each link", "[sweep]")
+{
+  // With REEB_SKELETON_CHECK_SWEEP_INVARIANTS the engine throws on the first
+  // vertex whose count of visited runs differs from a walk over its link.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(0., 1.);
+  for(const bool open : {false, true}) {
+    Mesh m = grid_torus(24, 12, open);
+    for(int trial = 0; trial < 12; ++trial) {
+      auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0.).first;
+      const double w = 0.5 * (trial % 3); // smooth to very noisy: many irregular vertices
+      for(auto v : m.vertices()) f[v] = m.point(v)[trial % 3] + w * noise(rng);
+      Simplicity_counter vis;
+      INFO("open " << open << " trial " << trial);
+      REQUIRE_NOTHROW(RS::contour_sweep(m, f, vis));
+      CHECK(vis.examined > num_vertices(m) / 2); // every vertex but the births
+      if(w > 0.) CHECK(vis.simple < vis.examined); // noise makes some contours non-simple
+      m.remove_property_map(f);
     }
   }
 }

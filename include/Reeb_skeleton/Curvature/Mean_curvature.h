@@ -75,17 +75,12 @@ private:
     for(index v = 0; v < n; ++v) {
       // Face (v, q, r) holds the angle at r opposite edge vq and the one at q opposite vr.
       Vec3 k = {{0., 0., 0.}};
-      for(index j = t.face_begin[v]; j < t.face_begin[v + 1]; ++j) {
-        const index f = t.faces_around[j];
-        const auto qr_index = t.after(f, v);
-        const Vec3& p = a.point[v];
-        const Vec3& q = a.point[qr_index[0]];
-        const Vec3& r = a.point[qr_index[1]];
+      for_each_corner(a, t, v, [&](const Vec3& p, const Vec3& q, const Vec3& r) {
         const Vec3 pq = q - p, pr = r - p, qr = r - q;
         const double twice_area = norm(cross(pq, pr));
         const double cot_q = -dot(pq, qr) / twice_area, cot_r = dot(pr, qr) / twice_area;
         k = k + ((-cot_r) * pq + (-cot_q) * pr);
-      }
+      });
       if(!(g.mixed_area[v] > 0.)) continue; // a vertex without face: H = 0
       k = (1. / (2. * g.mixed_area[v])) * k;
       const Vec3 nv = double(sign[v]) * normalized(g.normal[v]);

@@ -45,6 +45,7 @@
 #include <functional>
 #include <queue>
 #include <utility>
+#include <stdexcept>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -265,6 +266,10 @@ private:
     ++link_visited_[u];
     if(!visited_[w] && !visited_[x]) ++runs_[u];
     else if(visited_[w] && visited_[x] && link_visited_[u] < a_.degree(u)) --runs_[u];
+#ifdef REEB_SKELETON_CHECK_SWEEP_INVARIANTS
+    if(runs_[u] != visited_runs_by_walk(u))
+      throw std::logic_error("Contour_sweep_engine: incremental link runs disagree with a walk over the link");
+#endif
     const char irr = runs_[u] >= 2 ? 1 : 0;
     if(!irr && !was_irregular) return; // the usual case: the new edges into u are regular
     for(const index* g = a_.out_halfedges_begin(u); g != a_.out_halfedges_end(u); ++g) {
@@ -274,6 +279,23 @@ private:
       irregular_edge_[in] = irr;
     }
   }
+
+#ifdef REEB_SKELETON_CHECK_SWEEP_INVARIANTS
+  /// The reference for `runs_`: the runs of visited vertices in u's link, by a walk.
+  index visited_runs_by_walk(index u) const
+  {
+    const index* b = a_.out_halfedges_begin(u);
+    const index* e = a_.out_halfedges_end(u);
+    index runs = 0;
+    bool prev = visited_[a_.target[*(e - 1)]] != 0;
+    for(const index* h = b; h != e; ++h) {
+      const bool cur = visited_[a_.target[*h]] != 0;
+      if(cur && !prev) ++runs;
+      prev = cur;
+    }
+    return runs == 0 && prev ? 1 : runs; // a fully visited link is one run
+  }
+#endif
 
   /// Moves `edges` (one whole curve, labelled `from`) to a new contour.
   index relabel_curve(index from, const std::vector<index>& edges)

@@ -129,6 +129,18 @@ inline Triangle_arrays make_triangle_arrays(const Mesh_arrays& a)
   return t;
 }
 
+/// Calls `fn(p, q, r)` for every face around the real vertex `v`, in rotation
+/// order: `p` is `v`'s point, `q` and `r` those of the next two corners of
+/// the face, counter-clockwise.
+template <class Function>
+void for_each_corner(const Mesh_arrays& a, const Triangle_arrays& t, Mesh_arrays::index v, Function fn)
+{
+  for(Mesh_arrays::index j = t.face_begin[v]; j < t.face_begin[v + 1]; ++j) {
+    const auto qr = t.after(t.faces_around[j], v);
+    fn(a.point[v], a.point[qr[0]], a.point[qr[1]]);
+  }
+}
+
 /// Per vertex: the sum of the corner angles of its faces, the mixed Voronoi
 /// area of Meyer, Desbrun, Schroeder, Barr 2002 (Voronoi area of the corner
 /// for a non-obtuse triangle; for an obtuse one, area/2 at the obtuse corner
@@ -149,12 +161,7 @@ inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arra
   g.mixed_area.assign(n, 0.);
   g.normal.assign(n, Vec3{{0., 0., 0.}});
   for(index v = 0; v < n; ++v) {
-    for(index j = t.face_begin[v]; j < t.face_begin[v + 1]; ++j) {
-      const index f = t.faces_around[j];
-      const auto qr_index = t.after(f, v);
-      const Vec3& p = a.point[v];
-      const Vec3& q = a.point[qr_index[0]];
-      const Vec3& r = a.point[qr_index[1]];
+    for_each_corner(a, t, v, [&](const Vec3& p, const Vec3& q, const Vec3& r) {
       const Vec3 pq = q - p, pr = r - p, qr = r - q;
       const Vec3 n2 = cross(pq, pr); // twice the area, along the face normal
       const double twice_area = norm(n2);
@@ -166,7 +173,7 @@ inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arra
       else if(dq < 0. || dr < 0.) area = twice_area / 8.;     // obtuse elsewhere
       else area = (dot(pq, pq) * dr + dot(pr, pr) * dq) / (8. * twice_area); // (|pq|^2 cot r + |pr|^2 cot q) / 8
       g.mixed_area[v] += area;
-    }
+    });
   }
   return g;
 }
