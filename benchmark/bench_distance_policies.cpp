@@ -12,6 +12,8 @@
 // One tab-separated line per (mesh, policy): build and query seconds, and
 // the errors relative to the largest reference distance.
 
+#include "benchmark_support.h"
+
 #include "procedural_shapes.h"
 
 #include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
@@ -37,10 +39,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef std::chrono::steady_clock Clock;
 
-static double seconds_since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Reeb_skeleton::benchmark::seconds_since;
 
 // Unit geodesic sphere (icosahedron faces split k x k, projected).
 static Mesh icosphere(int k)

@@ -9,6 +9,13 @@
 //   curvature_benchmark [--threads N] [mesh.off ...]
 // Without meshes: the articulated shapes of the shared collection.
 
+// Before the support header, whose default would be empty.
+#ifndef REEB_SKELETON_SHARED_DIR
+#define REEB_SKELETON_SHARED_DIR "../shared/data"
+#endif
+
+#include "benchmark_support.h"
+
 #include <Reeb_skeleton/Curvature/Gaussian_curvature.h>
 #include <Reeb_skeleton/Curvature/Mean_curvature.h>
 #include <Reeb_skeleton/Curvature/Tailor_curvature.h>
@@ -26,21 +33,12 @@
 #include <string>
 #include <vector>
 
-#ifndef REEB_SKELETON_SHARED_DIR
-#define REEB_SKELETON_SHARED_DIR "../shared/data"
-#endif
-
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace RS = Reeb_skeleton;
 typedef RS::internal::Mesh_arrays::index Index;
 
 namespace {
-
-double since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 template <class F>
 double best_of(int runs, F f)
@@ -49,7 +47,7 @@ double best_of(int runs, F f)
   for(int i = 0; i < runs; ++i) {
     const auto t = std::chrono::steady_clock::now();
     f();
-    best = std::min(best, since(t));
+    best = std::min(best, RS::benchmark::seconds_since(t));
   }
   return best;
 }

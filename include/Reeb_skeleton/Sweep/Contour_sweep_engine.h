@@ -44,8 +44,8 @@
 #include <cstddef>
 #include <functional>
 #include <queue>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace Reeb_skeleton {
