@@ -56,7 +56,7 @@ static std::vector<double> run(const char* mesh, const char* name, const Mesh& m
   const double build = seconds_since(t);
   std::vector<double> d;
   t = Clock::now();
-  p.distances({0}, d);
+  p({0}, d);
   const double query = seconds_since(t);
   std::printf("%s\t%zu\t%s\t%.4f\t%.4f", mesh, num_vertices(m), name, build, query);
   if(ref) {

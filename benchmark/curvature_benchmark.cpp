@@ -36,7 +36,7 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace RS = Reeb_skeleton;
-typedef RS::internal::Mesh_arrays::index Index;
+typedef RS::Index Index;
 
 namespace {
 
@@ -94,7 +94,7 @@ int main(int argc, char** argv)
 
     // Tips: the crossed-extrema feature points; "at a tip" = within 5% of the
     // geodesic extent (largest distance from the first tip) of one.
-    const RS::internal::Mesh_arrays& a = t1.arrays();
+    const RS::Mesh_arrays& a = t1.arrays();
     std::vector<Mesh::Vertex_index> fp;
     RS::crossed_extrema_feature_points(m, std::back_inserter(fp));
     std::vector<Index> tips;

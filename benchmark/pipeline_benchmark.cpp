@@ -142,9 +142,9 @@ void benchmark(const std::string& name, const std::string& path)
          ",\"parts\":" + std::to_string(num_vertices(refined.skeleton)));
 
   // Baselines: one multi-source Dijkstra from the feature points.
-  const RS::internal::Mesh_arrays a = RS::internal::make_mesh_arrays(m);
-  std::vector<RS::internal::Mesh_arrays::index> sources;
-  for(auto v : plain.feature_points) sources.push_back(RS::internal::Mesh_arrays::index(std::size_t(v)));
+  const RS::Mesh_arrays a = RS::make_mesh_arrays(m);
+  std::vector<RS::Index> sources;
+  for(auto v : plain.feature_points) sources.push_back(RS::Index(std::size_t(v)));
   std::vector<double> d;
   double dijkstra = std::numeric_limits<double>::infinity();
   for(int i = 0; i < runs; ++i) {

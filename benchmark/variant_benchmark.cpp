@@ -164,10 +164,10 @@ void benchmark(const std::string& name, const std::string& path, std::size_t exa
       continue;
     }
     double t = now();
-    const CLI::Any_distance<Mesh> dist = CLI::make_distance(distance, m);
+    const CLI::Any_distance dist = CLI::make_distance(distance, m);
     const double setup = now() - t;
-    const CLI::Any_distance<Mesh> dist_moved = CLI::make_distance(distance, moved);
-    const CLI::Any_distance<Mesh> dist_sheared = CLI::make_distance(distance, sheared);
+    const CLI::Any_distance dist_moved = CLI::make_distance(distance, moved);
+    const CLI::Any_distance dist_sheared = CLI::make_distance(distance, sheared);
     for(const char* f : feature_names)
       for(const char* g : graph_names) {
         CLI::Composition c;

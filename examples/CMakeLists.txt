@@ -13,3 +13,5 @@ reeb_skeleton_add_example(enhanced_topological_skeleton_polyhedron)
 reeb_skeleton_add_example(deform_part)
 reeb_skeleton_add_example(affine_invariant_skeleton_sm)
 reeb_skeleton_add_example(affine_invariant_skeleton_polyhedron)
+# A user's own distance and feature-point policies, composed with both graph builders.
+reeb_skeleton_add_example(user_policies)

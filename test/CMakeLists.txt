@@ -32,3 +32,13 @@ add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+# Named parameters a method would ignore are compile errors: the case file is
+# built on its own (not by `all`, syntax only) and must fail with the
+# package's message for each of its cases.
+add_executable(compile_fail_ignored EXCLUDE_FROM_ALL compile_fail/ignored_parameters.cpp)
+target_link_libraries(compile_fail_ignored PRIVATE Reeb_skeleton::Reeb_skeleton)
+target_compile_options(compile_fail_ignored PRIVATE -fsyntax-only)
+add_test(NAME compile_fail_ignored
+         COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DTARGET=compile_fail_ignored
+                 "-DEXPECTED=epsilon_t is ignored when feature_point_policy_t;tailor_radii_t is ignored when feature_point_policy_t;distance_policy_t is ignored when vertex_function_map_t;cutoff_frequency_t is ignored when refinement_policy_t"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)

@@ -12,6 +12,7 @@
 
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/Sweep/ring_expansion_graph.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 #include <Reeb_skeleton/skeleton_topology.h>
@@ -298,7 +299,7 @@ TEST_CASE("every feature-point policy feeds every distance and every graph build
   for(const auto& sh : shapes) {
     const Mesh m = mesh_of(sh.first);
     for(const char* distance : {"dijkstra", "heat", "exact", "ring"}) {
-      const CLI::Any_distance<Mesh> dist = CLI::make_distance(distance, m);
+      const CLI::Any_distance dist = CLI::make_distance(distance, m);
       for(const char* features : {"crossed", "tailor"})
         for(const char* graph : {"contours", "rings"})
           for(const char* method : {"tierny", "mortara"}) {
@@ -338,7 +339,7 @@ TEST_CASE("the method's defaults and named parameters", "[affine][parameters]")
   CHECK(explicit_defaults.vertex_node == r.vertex_node);
   // The mapping function is the normalised ring distance: f_m = 1 - rings / max rings.
   std::vector<double> rings(num_vertices(m));
-  ring(r.feature_points, boost::make_iterator_property_map(rings.begin(), get(boost::vertex_index, m)));
+  RS::vertex_distances(m, ring, r.feature_points, boost::make_iterator_property_map(rings.begin(), get(boost::vertex_index, m)));
   const double max_rings = *std::max_element(rings.begin(), rings.end());
   double worst = 0.;
   for(std::size_t v = 0; v < rings.size(); ++v)

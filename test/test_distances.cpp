@@ -15,6 +15,7 @@
 #include <Reeb_skeleton/Distance/Exact_geodesic_distance.h>
 #include <Reeb_skeleton/Distance/Heat_method_distance.h>
 #include <Reeb_skeleton/Distance/Ring_distance.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -119,7 +120,7 @@ Mesh make_mesh(const Soup& s)
   return m;
 }
 
-// Query through the concept's interface: vertex descriptors and a property map.
+// Query through the descriptor view of the concept (`vertex_distances()`).
 template <class Policy, class Mesh>
 std::vector<double> query(const Policy& policy, const Mesh& m, const std::vector<std::size_t>& sources,
                           double radius = inf)
@@ -131,7 +132,7 @@ std::vector<double> query(const Policy& policy, const Mesh& m, const std::vector
   std::vector<vertex_descriptor> s;
   for(std::size_t i : sources) s.push_back(by_index[i]);
   std::vector<double> d(num_vertices(m), -1.);
-  policy(s, boost::make_iterator_property_map(d.begin(), vim), radius);
+  Reeb_skeleton::vertex_distances(m, policy, s, boost::make_iterator_property_map(d.begin(), vim), radius);
   return d;
 }
 

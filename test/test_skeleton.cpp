@@ -12,6 +12,7 @@
 #include <Reeb_skeleton/Distance/Ring_distance.h>
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
+#include <Reeb_skeleton/internal/run_in_threads.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Polyhedron_3.h>
@@ -296,4 +297,133 @@ TEST_CASE("the API rejects bad input with a named problem", "[skeleton][bad-inpu
   CHECK(problem_of(flat) == RS::Input_problem::degenerate_face);
   CHECK(problem_of(mesh_of(T::geodesic_sphere(4)), 0.) == RS::Input_problem::invalid_parameter);
   CHECK(problem_of(mesh_of(T::geodesic_sphere(4)), 1.) == RS::Input_problem::invalid_parameter);
+}
+
+// ---- the guards of the public stages and of the policy concepts ------------
+
+namespace {
+
+// A distance policy that breaks the concept in a chosen way.
+struct Broken_distance
+{
+  const RS::Edge_dijkstra_distance<Mesh>* good;
+  int fault; // 0: NaN at vertex 3, 1: one value short, 2: negative at vertex 5
+  void operator()(const std::vector<RS::Index>& s, std::vector<double>& d,
+                  double r = std::numeric_limits<double>::infinity()) const
+  {
+    (*good)(s, d, r);
+    if(fault == 0) d[3] = std::numeric_limits<double>::quiet_NaN();
+    if(fault == 1) d.pop_back();
+    if(fault == 2) d[5] = -1.;
+  }
+};
+
+struct Out_of_range_features
+{
+  template <class TM, class D>
+  std::vector<RS::Index> operator()(const RS::Indexed_mesh<TM>& mesh, const D&) const
+  {
+    return {0, mesh.number_of_vertices()};
+  }
+};
+
+template <class F>
+RS::Input_problem problem_of(F&& f)
+{
+  try {
+    f();
+  } catch(const RS::Bad_input& e) {
+    return e.problem();
+  }
+  return RS::Input_problem::unreadable_file; // "no error": never expected below
+}
+
+} // namespace
+
+TEST_CASE("a NaN or infinite value in a user's vertex function is rejected, naming the vertex", "[skeleton][guards]")
+{
+  const Mesh m = mesh_of(T::star(3, 24));
+  for(const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    std::vector<double> f(num_vertices(m), 0.5);
+    f[17] = bad;
+    const auto map = boost::make_iterator_property_map(f.begin(), get(boost::vertex_index, m));
+    try {
+      RS::enhanced_topological_skeleton(m, RS::parameters::vertex_function_map(map));
+      FAIL("accepted a non-finite vertex function");
+    } catch(const RS::Bad_input& e) {
+      CHECK(e.problem() == RS::Input_problem::non_finite_value);
+      CHECK(std::string(e.what()).find("vertex 17") != std::string::npos);
+    }
+    RS::Skeleton<Mesh> sk;
+    std::vector<std::size_t> node(num_vertices(m));
+    CHECK(problem_of([&] {
+            RS::dual_reeb_graph(m, map, sk, boost::make_iterator_property_map(node.begin(), get(boost::vertex_index, m)));
+          }) == RS::Input_problem::non_finite_value);
+  }
+}
+
+TEST_CASE("a policy whose answer breaks its concept is reported, not followed", "[skeleton][guards]")
+{
+  const Mesh m = mesh_of(T::star(3, 24));
+  const RS::Edge_dijkstra_distance<Mesh> good(m);
+  for(int fault = 0; fault < 3; ++fault) {
+    const Broken_distance bad{&good, fault};
+    INFO("fault " << fault);
+    const RS::Input_problem p =
+      problem_of([&] { RS::enhanced_topological_skeleton(m, RS::parameters::distance_policy(bad)); });
+    CHECK(p == (fault == 1 ? RS::Input_problem::invalid_parameter : RS::Input_problem::non_finite_value));
+  }
+  CHECK(problem_of([&] {
+          RS::enhanced_topological_skeleton(m, RS::parameters::feature_point_policy(Out_of_range_features()));
+        }) == RS::Input_problem::invalid_parameter);
+}
+
+TEST_CASE("a mesh beyond the range of 32-bit indices is rejected before any allocation", "[skeleton][guards]")
+{
+  // The limit is lowered to the size of a small mesh: the same code path as
+  // at 2^31 halfedges, without allocating gigabytes.
+  const Mesh m = mesh_of(T::star(3, 24));
+  std::size_t& limit = RS::internal::mesh_index_limit();
+  const std::size_t saved = limit;
+  limit = num_halfedges(m) - 1; // the vertices fit, the halfedges do not
+  const RS::Input_problem p = problem_of([&] { RS::enhanced_topological_skeleton(m); });
+  limit = num_vertices(m) - 1;
+  const RS::Input_problem q = problem_of([&] { RS::Edge_dijkstra_distance<Mesh> d(m); });
+  limit = saved;
+  CHECK(p == RS::Input_problem::too_large);
+  CHECK(q == RS::Input_problem::too_large);
+  CHECK_NOTHROW(RS::enhanced_topological_skeleton(m));
+}
+
+TEST_CASE("an exception in a worker thread reaches the caller", "[skeleton][guards]")
+{
+  std::vector<int> done(4, 0);
+  try {
+    RS::internal::run_in_threads(4, [&](int t, int) {
+      if(t == 2) throw RS::Bad_input(RS::Input_problem::invalid_parameter, "worker 2");
+      done[std::size_t(t)] = 1;
+    });
+    FAIL("the exception was lost");
+  } catch(const RS::Bad_input& e) {
+    CHECK(std::string(e.what()).find("worker 2") != std::string::npos);
+  }
+  CHECK(done[0] + done[1] + done[3] == 3); // the other workers ran to their end
+}
+
+TEST_CASE("results are also written to the user's property maps and output iterators", "[skeleton][outputs]")
+{
+  const Mesh m = mesh_of(T::star(4, 32));
+  std::vector<std::size_t> vnode(num_vertices(m), 999), fnode(num_faces(m), 999);
+  std::vector<double> fvalue(num_vertices(m), -1.);
+  std::vector<Mesh::Vertex_index> points;
+  const auto r = RS::enhanced_topological_skeleton(
+    m, RS::parameters::vertex_node_map(boost::make_iterator_property_map(vnode.begin(), get(boost::vertex_index, m)))
+         .face_node_map(boost::make_iterator_property_map(fnode.begin(), get(boost::face_index, m)))
+         .vertex_function_output_map(boost::make_iterator_property_map(fvalue.begin(), get(boost::vertex_index, m)))
+         .feature_points_output_iterator(std::back_inserter(points)));
+  CHECK(vnode == r.vertex_node);
+  CHECK(fnode == r.face_node);
+  CHECK(fvalue == r.function);
+  CHECK(points == r.feature_points);
+  CHECK(points.size() == 4);
 }

@@ -9,6 +9,7 @@
 
 #include <Reeb_skeleton/Sweep/contour_sweep.h>
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
+#include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -225,7 +226,7 @@ struct Simplicity_counter : RS::Default_contour_sweep_visitor
 {
   std::size_t simple = 0, examined = 0;
   template <class E>
-  void examine_vertex(vertex_descriptor, const std::vector<RS::internal::Mesh_arrays::index>& cs, const E& e)
+  void examine_vertex(vertex_descriptor, const std::vector<RS::Index>& cs, const E& e)
   {
     for(auto c : cs) simple += e.is_simple(c) ? 1 : 0, ++examined;
   }
@@ -251,4 +252,55 @@ TEST_CASE("the incremental link runs behind is_simple agree with a walk over eac
       m.remove_property_map(f);
     }
   }
+}
+
+namespace {
+// Counts the handles the engine reports as loops.
+struct Lossy_counter : RS::Default_contour_sweep_visitor
+{
+  std::size_t count = 0;
+  template <class E> void loops(vertex_descriptor, index, index n, const E&) { count += std::size_t(n); }
+};
+} // namespace
+
+// The one step where the engine sees no topological event although the
+// contours change: three or more visited arcs of v's link lie on one contour
+// and one contour leaves.  Counting Euler characteristics (doc/contour_sweep.md,
+// "Degenerate saddles") shows that such a step closes (k + 1 - m - p) / 2
+// handles of the swept region (k arcs on m contours, p contours after);
+// random functions on coarse tori, where degree-6 vertices often alternate
+// visited / unvisited three times, make it happen.  Both graph builders must
+// still give exactly `genus` cycles.
+TEST_CASE("degenerate saddles on coarse tori and random functions keep cycles = genus", "[sweep][saddle]")
+{
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> uniform(0., 1.);
+  std::uniform_int_distribution<int> few(0, 3);
+  std::size_t lossy_steps = 0;
+  for(int n = 3; n <= 7; ++n)
+    for(int m = 3; m <= 7; ++m) {
+      Mesh mesh = grid_torus(n, m);
+      for(int trial = 0; trial < 12; ++trial) {
+        auto f = mesh.add_property_map<vertex_descriptor, double>("v:f", 0.).first;
+        // Distinct random values, or few values (plateaus: ties broken by index).
+        for(auto v : mesh.vertices()) f[v] = trial % 3 == 2 ? double(few(rng)) : uniform(rng);
+        Lossy_counter lossy;
+        RS::contour_sweep(mesh, f, lossy);
+        lossy_steps += lossy.count;
+        RS::Skeleton<Mesh> sk;
+        auto node = mesh.add_property_map<vertex_descriptor, std::size_t>("v:node", 0).first;
+        RS::dual_reeb_graph(mesh, f, sk, node);
+        INFO("torus " << n << " x " << m << " trial " << trial);
+        CHECK(RS::number_of_independent_cycles(sk) == 1u);
+        const auto rings = RS::affine_invariant_skeleton(mesh, RS::parameters::vertex_function_map(f));
+        CHECK(RS::number_of_independent_cycles(rings.skeleton) == 1u);
+        const auto by_vertex = RS::affine_invariant_skeleton(
+          mesh, RS::parameters::vertex_function_map(f).graph_builder(RS::Ring_expansion_graph(false)));
+        CHECK(RS::number_of_independent_cycles(by_vertex.skeleton) == 1u);
+        mesh.remove_property_map(f);
+        mesh.remove_property_map(node);
+      }
+    }
+  // The case exists: otherwise this test would prove nothing.
+  CHECK(lossy_steps > 0);
 }

@@ -16,11 +16,12 @@
 #include <Reeb_skeleton/Distance/Ring_distance.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
-#include <Reeb_skeleton/internal/Index_distance.h>
+#include <Reeb_skeleton/Refinement/refinement_policies.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -35,60 +36,34 @@ namespace RS = Reeb_skeleton;
 /// Model of `VertexDistancePolicy` that forwards to any other one, chosen at
 /// run time (it keeps a copy of the policy; copies of policies share their
 /// per-mesh data).
-template <class TriangleMesh>
 class Any_distance
 {
 public:
-  typedef void Index_interface_tag;
-  typedef RS::internal::Mesh_arrays::index index;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type Vertex_index_map;
-
   template <class Policy>
-  Any_distance(const TriangleMesh& tm, Policy policy)
-    : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm))
+  explicit Any_distance(Policy policy)
   {
-    auto vertex = std::make_shared<std::vector<vertex_descriptor> >(num_vertices(tm));
-    for(vertex_descriptor v : vertices(tm)) (*vertex)[get(vim_, v)] = v;
     auto p = std::make_shared<const Policy>(std::move(policy));
-    const TriangleMesh* m = tm_;
-    const Vertex_index_map vim = vim_;
-    query_ = [m, vim, vertex, p](const std::vector<index>& s, std::vector<double>& d, double radius) {
-      RS::internal::Index_distance<TriangleMesh, Policy, Vertex_index_map>(*m, *p, vim, *vertex)(s, d, radius);
-    };
+    query_ = [p](const std::vector<RS::Index>& s, std::vector<double>& d, double radius) { (*p)(s, d, radius); };
   }
 
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
-                 double radius = RS::internal::infinity()) const
+  void operator()(const std::vector<RS::Index>& sources, std::vector<double>& d,
+                  double radius = std::numeric_limits<double>::infinity()) const
   {
     query_(sources, d, radius);
   }
 
-  template <class VertexRange, class DistanceMap>
-  void operator()(const VertexRange& sources, DistanceMap distances,
-                  double radius = RS::internal::infinity()) const
-  {
-    std::vector<index> s;
-    for(vertex_descriptor v : sources) s.push_back(index(get(vim_, v)));
-    std::vector<double> d;
-    query_(s, d, radius);
-    for(vertex_descriptor v : vertices(*tm_)) put(distances, v, d[get(vim_, v)]);
-  }
-
 private:
-  const TriangleMesh* tm_;
-  Vertex_index_map vim_;
-  std::function<void(const std::vector<index>&, std::vector<double>&, double)> query_;
+  std::function<void(const std::vector<RS::Index>&, std::vector<double>&, double)> query_;
 };
 
 /// The distance policy named `name` (dijkstra, heat, exact, ring) on `tm`.
 template <class TriangleMesh>
-Any_distance<TriangleMesh> make_distance(const std::string& name, const TriangleMesh& tm)
+Any_distance make_distance(const std::string& name, const TriangleMesh& tm)
 {
-  if(name == "dijkstra") return {tm, RS::Edge_dijkstra_distance<TriangleMesh>(tm)};
-  if(name == "heat") return {tm, RS::Heat_method_distance<TriangleMesh>(tm)};
-  if(name == "exact") return {tm, RS::Exact_geodesic_distance<TriangleMesh>(tm)};
-  if(name == "ring") return {tm, RS::Ring_distance<TriangleMesh>(tm)};
+  if(name == "dijkstra") return Any_distance(RS::Edge_dijkstra_distance<TriangleMesh>(tm));
+  if(name == "heat") return Any_distance(RS::Heat_method_distance<TriangleMesh>(tm));
+  if(name == "exact") return Any_distance(RS::Exact_geodesic_distance<TriangleMesh>(tm));
+  if(name == "ring") return Any_distance(RS::Ring_distance<TriangleMesh>(tm));
   throw std::invalid_argument("unknown distance policy '" + name + "'");
 }
 
@@ -126,7 +101,7 @@ struct Composition
 /// named parameters (progress, ...).
 template <class TriangleMesh, class NamedParameters>
 RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const Composition& c,
-                                                  const Any_distance<TriangleMesh>& dist,
+                                                  const Any_distance& dist,
                                                   const NamedParameters& np)
 {
   const Composition r = c.resolved();
@@ -142,11 +117,14 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
       throw std::invalid_argument("unknown graph builder '" + r.graph + "'");
     };
     return with_graph([&](const auto& graph) {
+      RS::Constriction_options options;
+      options.cutoff = r.cutoff;
+      const RS::Optional_refinement<RS::Constriction_refinement<> > refinement{
+        RS::Constriction_refinement<>(options), r.refine == 1};
       const auto p = np.feature_point_policy(features)
                        .graph_builder(graph)
                        .distance_policy(std::cref(dist))
-                       .refine_constrictions(r.refine == 1)
-                       .cutoff_frequency(r.cutoff);
+                       .refinement_policy(refinement);
       if(r.method == "mortara") return RS::affine_invariant_skeleton(tm, p);
       return RS::enhanced_topological_skeleton(tm, p);
     });

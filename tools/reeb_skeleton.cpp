@@ -82,7 +82,7 @@ int run(const Options& o)
   const bool show_progress = !o.quiet && (o.progress == 1 || (o.progress == -1 && summary.vertices > 100000));
   const Composition c = composition_of(o);
   const auto distance_start = std::chrono::steady_clock::now();
-  const Any_distance<Mesh> distance = make_distance(c.distance, mesh);
+  const Any_distance distance = make_distance(c.distance, mesh);
   timings.emplace_back("distance_setup", seconds_since(distance_start));
   const auto np = RS::parameters::progress(show_progress ? progress_printer() : RS::Progress_callback());
   const RS::Skeleton_result<Mesh> r = run_composition(mesh, c, distance, np);

@@ -14,7 +14,7 @@
 #include <Reeb_skeleton/Skeleton_result.h>
 #include <Reeb_skeleton/Sweep/graph_builders.h>
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/compose_skeleton.h>
+#include <Reeb_skeleton/internal/compose_method.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -41,12 +41,11 @@ public:
   {}
 
   template <class TriangleMesh, class Distance>
-  std::vector<internal::Mesh_arrays::index> operator()(const internal::Mesh_context<TriangleMesh>& ctx,
-                                                      const Distance&) const
+  std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance&) const
   {
-    std::vector<internal::Mesh_arrays::index> out;
+    std::vector<Index> out;
     for(const VertexDescriptor& v : points_) {
-      const internal::Mesh_arrays::index i = ctx.index_of(v);
+      const Index i = mesh.index(v);
       if(std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
     }
     return out;
@@ -82,21 +81,28 @@ make_fixed_feature_points(const VertexRange& points)
 /// vertex of lowest index (a `root` node).  Boundary loops are capped
 /// virtually (a ring set that reaches a hole ends at a `boundary` node).
 ///
-/// Named parameters:
-/// - `tailor_radii`: radii of the Tailor curvature, fractions of the mesh's
-///   reference length (default `Tailor_curvature::default_radii()`, {0.01, 0.02, 0.04});
-/// - `curvature_threshold`: a vertex is of high curvature when its Tailor angle
-///   exceeds it at one radius at least (default 0.75 pi);
-/// - `feature_point_policy`: a `FeaturePointPolicy` instead of the curvature
-///   regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`);
-/// - `distance_policy`: a `VertexDistancePolicy` bound to `tm` (default
-///   `Ring_distance<TriangleMesh>`); it orders the expansion;
-/// - `graph_builder`: a `GraphBuilderPolicy` (default `Ring_expansion_graph()`;
-///   `Contour_graph()` gives Tierny's dual Reeb graph of the same function);
-/// - `refine_constrictions`: subdivide the nodes at constrictions as in the
-///   enhanced topological skeleton (default `false`), with `cutoff_frequency`
-///   and `curvature_policy` (default Gaussian curvature);
-/// - `vertex_function_map`, `vertex_point_map`, `progress`.
+/// It is `compose_skeleton()` with `Curvature_region_features`,
+/// `Feature_point_mapping`, `Ring_expansion_graph`, no refinement and
+/// `Ring_distance`, each replaceable by a named parameter.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{tailor_radii} \cgalParamDescription{radii of the Tailor curvature, fractions of the mesh's
+///     reference length} \cgalParamDefault{`Tailor_curvature::default_radii()`, {0.01, 0.02, 0.04}} \cgalParamNEnd
+///   \cgalParamNBegin{curvature_threshold} \cgalParamDescription{a vertex is of high curvature when its Tailor
+///     angle exceeds it at one radius at least} \cgalParamDefault{0.75 pi} \cgalParamNEnd
+///   \cgalParamNBegin{feature_point_policy} \cgalParamDescription{a `FeaturePointPolicy` instead of the curvature
+///     regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`); excludes the two above} \cgalParamNEnd
+///   \cgalParamNBegin{distance_policy} \cgalParamDescription{a `VertexDistancePolicy` bound to `tm`; it orders
+///     the expansion} \cgalParamDefault{`Ring_distance<TriangleMesh>`} \cgalParamNEnd
+///   \cgalParamNBegin{graph_builder} \cgalParamDescription{a `GraphBuilderPolicy` (`Contour_graph()` gives Tierny's
+///     dual Reeb graph of the same function)} \cgalParamDefault{`Ring_expansion_graph()`} \cgalParamNEnd
+///   \cgalParamNBegin{refine_constrictions} \cgalParamDescription{subdivide the nodes at constrictions as in the
+///     enhanced topological skeleton, with `cutoff_frequency` and `curvature_policy`} \cgalParamDefault{`false`} \cgalParamNEnd
+///   \cgalParamNBegin{refinement_policy, mapping_policy, vertex_function_map, vertex_point_map, geom_traits, progress}
+///     \cgalParamDescription{as in `enhanced_topological_skeleton()`} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_node_map, face_node_map, vertex_function_output_map, feature_points_output_iterator}
+///     \cgalParamDescription{outputs, see `compose_skeleton()`} \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// \throws Bad_input when `tm` is not a valid triangle mesh (see `check_input()`)
 /// or a parameter is out of range.
@@ -104,25 +110,31 @@ template <class TriangleMesh, class NamedParameters = parameters::Default_named_
 Skeleton_result<TriangleMesh>
 affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  std::vector<double> radii; // empty: Tailor's defaults
-  auto r = get_parameter(np, internal_np::tailor_radii);
-  if constexpr(!std::is_same<decltype(r), CGAL::internal_np::Param_not_found>::value) {
-    radii = internal::to_radii(r);
-    if(radii.empty()) throw Bad_input(Input_problem::invalid_parameter, "tailor_radii must not be empty");
-  }
-  std::optional<double> threshold;
-  auto t = get_parameter(np, internal_np::curvature_threshold);
-  if constexpr(!std::is_same<decltype(t), CGAL::internal_np::Param_not_found>::value) {
-    threshold = double(t);
-    if(!std::isfinite(*threshold))
-      throw Bad_input(Input_problem::invalid_parameter, "curvature_threshold must be finite");
-  }
-  const Curvature_region_features<> tailor(radii, threshold);
-  return internal::compose_skeleton<Ring_distance>(
-    tm, choose_parameter(get_parameter(np, internal_np::feature_point_policy), tailor),
-    choose_parameter(get_parameter(np, internal_np::graph_builder), Ring_expansion_graph()), false, np);
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, tailor_radii_t,
+                               "give the radii to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, curvature_threshold_t,
+                               "give the threshold to the feature-point policy");
+  static_assert(!internal::has_parameter<NamedParameters, internal_np::epsilon_t>() &&
+                  !internal::has_parameter<NamedParameters, internal_np::diameter_iterations_t>(),
+                "epsilon and diameter_iterations are parameters of the crossed extrema: pass "
+                "Crossed_extrema_features(epsilon) as the feature_point_policy");
+  auto tailor = [&] {
+    std::vector<double> radii; // empty: Tailor's defaults
+    auto r = parameters::get_parameter(np, internal_np::tailor_radii);
+    if constexpr(!std::is_same<decltype(r), CGAL::internal_np::Param_not_found>::value) {
+      radii = internal::to_radii(r);
+      if(radii.empty()) throw Bad_input(Input_problem::invalid_parameter, "tailor_radii must not be empty");
+    }
+    std::optional<double> threshold;
+    auto t = parameters::get_parameter(np, internal_np::curvature_threshold);
+    if constexpr(!std::is_same<decltype(t), CGAL::internal_np::Param_not_found>::value) {
+      threshold = double(t);
+      if(!std::isfinite(*threshold))
+        throw Bad_input(Input_problem::invalid_parameter, "curvature_threshold must be finite");
+    }
+    return Curvature_region_features<>(radii, threshold);
+  };
+  return internal::compose_method<Ring_distance>(tm, tailor, Ring_expansion_graph(), false, np);
 }
 
 } // namespace Reeb_skeleton

@@ -13,7 +13,7 @@
 #include <Reeb_skeleton/Feature_points/feature_point_policies.h>
 #include <Reeb_skeleton/Skeleton_result.h>
 #include <Reeb_skeleton/Sweep/graph_builders.h>
-#include <Reeb_skeleton/internal/compose_skeleton.h>
+#include <Reeb_skeleton/internal/compose_method.h>
 #include <Reeb_skeleton/parameters.h>
 
 namespace Reeb_skeleton {
@@ -27,23 +27,36 @@ namespace Reeb_skeleton {
 /// the concavity of its closed contours: every node is subdivided at its
 /// constrictions into parts (phalanxes, thigh / calf / foot).  Meshes with several
 /// connected components are processed component by component (every node
-/// records its component); boundary loops are capped virtually.
+/// records its component); boundary loops are capped virtually.  It is
+/// `compose_skeleton()` with `Crossed_extrema_features`,
+/// `Feature_point_mapping`, `Contour_graph`, `Constriction_refinement` and
+/// `Edge_dijkstra_distance`, each replaceable by a named parameter.
 ///
-/// Named parameters:
-/// - `distance_policy`: a `VertexDistancePolicy` bound to `tm`
-///   (default: `Edge_dijkstra_distance<TriangleMesh>`);
-/// - `feature_point_policy`: a `FeaturePointPolicy` (default
-///   `Crossed_extrema_features(epsilon, diameter_iterations)`);
-/// - `graph_builder`: a `GraphBuilderPolicy` (default `Contour_graph`);
-/// - `epsilon`: feature-point neighbourhood radius, normalised (default 0.05);
-/// - `vertex_function_map`: a readable vertex map of `double` used instead of
-///   f_m (no feature points are then computed);
-/// - `refine_constrictions`: `false` returns the dual Reeb graph (default `true`);
-/// - `cutoff_frequency`: low-pass cutoff of the concavity curves (default 10);
-/// - `curvature_policy`: a `VertexCurvaturePolicy` bound to `tm` whose values
-///   are averaged along the contours (default `Gaussian_curvature<TriangleMesh>`);
-/// - `diameter_iterations`, `vertex_point_map`, `geom_traits`;
-/// - `progress`: a `Progress_callback`.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{distance_policy} \cgalParamDescription{a `VertexDistancePolicy` bound to `tm`}
+///     \cgalParamDefault{`Edge_dijkstra_distance<TriangleMesh>`} \cgalParamNEnd
+///   \cgalParamNBegin{feature_point_policy} \cgalParamDescription{a `FeaturePointPolicy`; excludes `epsilon`
+///     and `diameter_iterations`} \cgalParamDefault{`Crossed_extrema_features(epsilon, diameter_iterations)`} \cgalParamNEnd
+///   \cgalParamNBegin{epsilon} \cgalParamDescription{feature-point neighbourhood radius, a fraction of the
+///     geodesic diameter, in (0, 1)} \cgalParamDefault{0.05} \cgalParamNEnd
+///   \cgalParamNBegin{diameter_iterations} \cgalParamDescription{rounds of double sweep and probe of the diameter}
+///     \cgalParamDefault{8} \cgalParamNEnd
+///   \cgalParamNBegin{mapping_policy} \cgalParamDescription{a `MappingFunctionPolicy`} \cgalParamDefault{`Feature_point_mapping`} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_function_map} \cgalParamDescription{a readable vertex map of `double` swept instead of
+///     f_m (no feature points are computed); excludes the feature-point, mapping and distance parameters} \cgalParamNEnd
+///   \cgalParamNBegin{graph_builder} \cgalParamDescription{a `GraphBuilderPolicy`} \cgalParamDefault{`Contour_graph`} \cgalParamNEnd
+///   \cgalParamNBegin{refinement_policy} \cgalParamDescription{a `RefinementPolicy`; excludes the three below}
+///     \cgalParamDefault{`Constriction_refinement`} \cgalParamNEnd
+///   \cgalParamNBegin{refine_constrictions} \cgalParamDescription{`false` returns the dual Reeb graph} \cgalParamDefault{`true`} \cgalParamNEnd
+///   \cgalParamNBegin{cutoff_frequency} \cgalParamDescription{low-pass cutoff of the concavity curves, >= 1} \cgalParamDefault{10} \cgalParamNEnd
+///   \cgalParamNBegin{curvature_policy} \cgalParamDescription{a `VertexCurvaturePolicy` bound to `tm` whose values
+///     are averaged along the contours} \cgalParamDefault{`Gaussian_curvature<TriangleMesh>`} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits} \cgalParamDescription{reads the coordinates} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
+///   \cgalParamNBegin{progress} \cgalParamDescription{a `Progress_callback`} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_node_map, face_node_map, vertex_function_output_map, feature_points_output_iterator}
+///     \cgalParamDescription{outputs, see `compose_skeleton()`} \cgalParamNEnd
+/// \cgalNamedParamsEnd
 ///
 /// \throws Bad_input when `tm` is not a valid triangle mesh (see `check_input()`)
 /// or a parameter is out of range.
@@ -53,11 +66,19 @@ enhanced_topological_skeleton(const TriangleMesh& tm, const NamedParameters& np 
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  const Crossed_extrema_features crossed(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
-                                         choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
-  return internal::compose_skeleton<Edge_dijkstra_distance>(
-    tm, choose_parameter(get_parameter(np, internal_np::feature_point_policy), crossed),
-    choose_parameter(get_parameter(np, internal_np::graph_builder), Contour_graph()), true, np);
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, epsilon_t,
+                               "give epsilon to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, diameter_iterations_t,
+                               "give diameter_iterations to the feature-point policy");
+  static_assert(!internal::has_parameter<NamedParameters, internal_np::tailor_radii_t>() &&
+                  !internal::has_parameter<NamedParameters, internal_np::curvature_threshold_t>(),
+                "tailor_radii and curvature_threshold are parameters of affine_invariant_skeleton(); "
+                "here pass Curvature_region_features(radii, threshold) as the feature_point_policy");
+  auto crossed = [&] {
+    return Crossed_extrema_features(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
+                                    choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
+  };
+  return internal::compose_method<Edge_dijkstra_distance>(tm, crossed, Contour_graph(), true, np);
 }
 
 } // namespace Reeb_skeleton

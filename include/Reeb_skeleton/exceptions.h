@@ -23,7 +23,9 @@ enum class Input_problem {
   degenerate_face,       ///< a face of zero area (repeated or collinear vertices)
   isolated_vertex,       ///< a vertex that belongs to no face
   non_orientable,        ///< faces that no choice of orientations makes consistent (Moebius strip)
-  invalid_parameter      ///< a parameter out of its domain (e.g. epsilon <= 0)
+  invalid_parameter,     ///< a parameter out of its domain (e.g. epsilon <= 0)
+  non_finite_value,      ///< NaN or infinite value in a user's vertex function or a policy's output
+  too_large              ///< more vertices or halfedges than the package's 32-bit indices hold
 };
 
 /// Short stable name of a problem, used in messages and in the CLI's output.
@@ -40,6 +42,8 @@ inline const char* to_string(Input_problem p)
     case Input_problem::isolated_vertex:       return "isolated vertex";
     case Input_problem::non_orientable:        return "non-orientable surface";
     case Input_problem::invalid_parameter:     return "invalid parameter";
+    case Input_problem::non_finite_value:      return "non-finite value";
+    case Input_problem::too_large:             return "mesh too large";
   }
   return "unknown problem";
 }

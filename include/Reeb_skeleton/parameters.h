@@ -21,26 +21,56 @@
 // A setter may not reuse the name of a CGAL setter (they would collide in the
 // derived class), see `CGAL/STL_Extension/internal/parameters_interface.h`.
 #define REEB_SKELETON_NAMED_PARAMETERS(X)                                        \
+  REEB_SKELETON_CHAIN_PARAMETERS(X)                                              \
+  REEB_SKELETON_SKELETON_PARAMETERS(X)                                           \
+  REEB_SKELETON_CURVATURE_PARAMETERS(X)                                          \
+  REEB_SKELETON_KINEMATIC_PARAMETERS(X)                                          \
+  REEB_SKELETON_FEATURE_PARAMETERS(X)                                            \
+  REEB_SKELETON_QUALITY_PARAMETERS(X)
+
+// The policies of the chain, its outputs and its reports.
+#define REEB_SKELETON_CHAIN_PARAMETERS(X)                                        \
   X(distance_policy_t, distance_policy, distance_policy)                          \
   X(curvature_policy_t, curvature_policy, curvature_policy)                       \
-  X(epsilon_t, epsilon, epsilon)                                                  \
+  X(feature_point_policy_t, feature_point_policy, feature_point_policy)           \
+  X(mapping_policy_t, mapping_policy, mapping_policy)                             \
+  X(graph_builder_t, graph_builder, graph_builder)                                \
+  X(refinement_policy_t, refinement_policy, refinement_policy)                    \
   X(vertex_function_map_t, vertex_function_map, vertex_function_map)              \
+  X(vertex_node_map_t, vertex_node_map, vertex_node_map)                          \
+  X(face_node_map_t, face_node_map, face_node_map)                                \
+  X(vertex_function_output_map_t, vertex_function_output_map, vertex_function_output_map) \
+  X(feature_points_output_iterator_t, feature_points_output_iterator, feature_points_output_iterator) \
+  X(progress_t, progress, progress)                                               \
+  X(warning_callback_t, warning_callback, warning_callback)                       \
+  X(number_of_threads_t, number_of_threads, number_of_threads)
+
+// Tierny et al.'s and Mortara and Patane's stages.
+#define REEB_SKELETON_SKELETON_PARAMETERS(X)                                     \
+  X(epsilon_t, epsilon, epsilon)                                                  \
+  X(diameter_iterations_t, diameter_iterations, diameter_iterations)              \
   X(cutoff_frequency_t, cutoff_frequency, cutoff_frequency)                       \
   X(refine_constrictions_t, refine_constrictions, refine_constrictions)           \
   X(sweep_seeds_t, sweep_seeds, sweep_seeds)                                      \
-  X(progress_t, progress, progress)                                               \
-  X(diameter_iterations_t, diameter_iterations, diameter_iterations)              \
-  X(feature_point_policy_t, feature_point_policy, feature_point_policy)           \
-  X(graph_builder_t, graph_builder, graph_builder)                                \
-  X(warning_callback_t, warning_callback, warning_callback)                       \
-  X(max_separate_sources_t, max_separate_sources, max_separate_sources)          \
+  X(max_separate_sources_t, max_separate_sources, max_separate_sources)           \
+  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings)
+
+// Curvature policies and high-curvature regions.
+#define REEB_SKELETON_CURVATURE_PARAMETERS(X)                                    \
   X(curvature_threshold_t, curvature_threshold, curvature_threshold)              \
   X(integrated_curvature_t, integrated_curvature, integrated_curvature)           \
   X(tailor_radii_t, tailor_radii, tailor_radii)                                   \
   X(reference_length_t, reference_length, reference_length)                       \
-  X(feature_region_map_t, feature_region_map, feature_region_map)                 \
-  X(number_of_threads_t, number_of_threads, number_of_threads)                    \
-  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings)
+  X(feature_region_map_t, feature_region_map, feature_region_map)
+
+// Diffusion distance and the kinematic Reeb graph (paper 002).
+#define REEB_SKELETON_KINEMATIC_PARAMETERS(X)
+
+// Feature-sensitive metric, integral invariants and feature classification (paper 003).
+#define REEB_SKELETON_FEATURE_PARAMETERS(X)
+
+// Robust feature points, constriction tests, part clean-up.
+#define REEB_SKELETON_QUALITY_PARAMETERS(X)
 
 namespace Reeb_skeleton {
 

@@ -51,7 +51,7 @@ public:
   }
 
   /// Reuses arrays already built from `tm` with its default vertex index map.
-  Gaussian_curvature(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+  Gaussian_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                      bool integrated = false)
     : Base(tm, std::move(arrays)), integrated_(integrated)
   {

@@ -38,7 +38,7 @@ template <class TriangleMesh>
 class Mean_curvature : public internal::Curvature_policy_base<TriangleMesh>
 {
   typedef internal::Curvature_policy_base<TriangleMesh> Base;
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
 
 public:
   template <class NamedParameters = parameters::Default_named_parameters>
@@ -49,7 +49,7 @@ public:
   }
 
   /// Reuses arrays already built from `tm` with its default vertex index map.
-  Mean_curvature(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays)
+  Mean_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays)
     : Base(tm, std::move(arrays))
   {
     compute();

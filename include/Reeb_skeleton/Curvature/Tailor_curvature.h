@@ -17,6 +17,7 @@
 
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Curvature_policy_base.h>
+#include <Reeb_skeleton/internal/run_in_threads.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -479,7 +480,7 @@ template <class TriangleMesh>
 class Tailor_curvature : public internal::Curvature_policy_base<TriangleMesh>
 {
   typedef internal::Curvature_policy_base<TriangleMesh> Base;
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
 
 public:
   /// Relative radii of the multi-resolution set: {0.01, 0.02, 0.04}.
@@ -501,7 +502,7 @@ public:
 
   /// Reuses arrays already built from `tm` with its default vertex index map;
   /// `reference_length <= 0` means the default one.
-  Tailor_curvature(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+  Tailor_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                    const std::vector<double>& relative_radii = default_radii(), double reference_length = -1.,
                    int number_of_threads = 1)
     : Base(tm, std::move(arrays)), relative_(relative_radii), threads_(number_of_threads)
@@ -578,14 +579,7 @@ private:
         }
     };
     const index threads = std::max<index>(1, std::min<index>(threads_, (n + 255) / 256));
-    if(threads == 1) {
-      work(0, 1);
-      return;
-    }
-    std::vector<std::thread> pool;
-    for(index t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for(std::thread& t : pool) t.join();
+    internal::run_in_threads(int(threads), [&](int t, int stride) { work(index(t), index(stride)); });
   }
 
   void setup(double reference_length)
@@ -608,7 +602,7 @@ private:
   std::vector<double> relative_, radii_;
   double reference_ = 1.;
   int threads_ = 1;
-  std::vector<internal::Vec3> normal_;
+  std::vector<Vec3> normal_;
 };
 
 /// \ingroup PkgReebSkeletonCurvature
@@ -627,8 +621,8 @@ void tailor_angles(const TriangleMesh& tm, const std::vector<double>& relative_r
   // Built by hand rather than through `np` so that a CGAL pack works as well.
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
-  auto arrays = std::make_shared<const internal::Mesh_arrays>(
-    internal::make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm)));
+  auto arrays = std::make_shared<const Mesh_arrays>(
+    make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm)));
   const double reference = choose_parameter(get_parameter(np, internal_np::reference_length), -1.);
   const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
   Tailor_curvature<TriangleMesh>(tm, arrays, relative_radii, reference, threads).angles(angles);

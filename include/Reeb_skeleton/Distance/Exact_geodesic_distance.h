@@ -5,9 +5,8 @@
 #define REEB_SKELETON_DISTANCE_EXACT_GEODESIC_DISTANCE_H
 
 #include <Reeb_skeleton/internal/Component_meshes.h>
-#include <Reeb_skeleton/internal/Distance_policy_interface.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <CGAL/Surface_mesh_shortest_path.h>
@@ -40,34 +39,30 @@ namespace Reeb_skeleton {
 /// copies share the component meshes and may be queried concurrently.
 template <class TriangleMesh>
 class Exact_geodesic_distance
-  : public internal::Distance_policy_interface<Exact_geodesic_distance<TriangleMesh>, TriangleMesh>
 {
   typedef internal::Component_surface_mesh Component_surface_mesh;
   typedef CGAL::Surface_mesh_shortest_path_traits<internal::Component_kernel, Component_surface_mesh>
     Traits;
   typedef CGAL::Surface_mesh_shortest_path<Traits> Shortest_path;
 
-  typedef internal::Distance_policy_interface<Exact_geodesic_distance<TriangleMesh>, TriangleMesh> Base;
 
 public:
-  typedef internal::Mesh_arrays::index index;
 
   /// Copies the connected components of `tm`.
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Exact_geodesic_distance(const TriangleMesh& tm,
                                    const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
     parts_ = std::make_shared<const internal::Component_meshes>(
-      internal::make_component_meshes(tm, vpm, this->vim_));
+      internal::make_component_meshes(tm, vpm, CGAL::get_initialized_vertex_index_map(tm)));
   }
 
-  /// Index interface (indices of the default vertex index map).
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
+  /// `VertexDistancePolicy` (indices of the default vertex index map).
+  void operator()(const std::vector<Index>& sources, std::vector<double>& d,
                  double radius = internal::infinity()) const
   {
     typedef Component_surface_mesh::Vertex_index SM_vertex;

@@ -5,9 +5,8 @@
 #define REEB_SKELETON_DISTANCE_HEAT_METHOD_DISTANCE_H
 
 #include <Reeb_skeleton/internal/Component_meshes.h>
-#include <Reeb_skeleton/internal/Distance_policy_interface.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -76,7 +75,6 @@ namespace Reeb_skeleton {
 /// unchanged.  Copies share the solvers; queries are serialised by a mutex.
 template <class TriangleMesh, class Mode = CGAL::Heat_method_3::Intrinsic_Delaunay>
 class Heat_method_distance
-  : public internal::Distance_policy_interface<Heat_method_distance<TriangleMesh, Mode>, TriangleMesh>
 {
   static_assert(std::is_same<Mode, CGAL::Heat_method_3::Direct>::value ||
                   std::is_same<Mode, CGAL::Heat_method_3::Intrinsic_Delaunay>::value,
@@ -85,17 +83,15 @@ class Heat_method_distance
   typedef internal::Component_surface_mesh Component_surface_mesh;
   typedef CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Component_surface_mesh, Mode> Solver;
 
-  typedef internal::Distance_policy_interface<Heat_method_distance<TriangleMesh, Mode>, TriangleMesh> Base;
 
 public:
-  typedef internal::Mesh_arrays::index index;
   typedef std::function<void(const std::string&)> Warning_callback;
 
   /// Copies the components of `tm` and factors their heat-method systems.
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Heat_method_distance(const TriangleMesh& tm,
                                 const NamedParameters& np = parameters::default_values())
-    : Base(tm), state_(std::make_shared<State>())
+    : state_(std::make_shared<State>())
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
@@ -105,7 +101,7 @@ public:
                                     Warning_callback());
     state_->max_separate = choose_parameter(get_parameter(np, internal_np::max_separate_sources),
                                             std::size_t(32));
-    state_->parts = internal::make_component_meshes(tm, vpm, this->vim_);
+    state_->parts = internal::make_component_meshes(tm, vpm, CGAL::get_initialized_vertex_index_map(tm));
     const std::size_t nc = state_->parts.components.size();
     state_->solvers.resize(nc);
     state_->fallback_arrays.resize(nc);
@@ -114,8 +110,8 @@ public:
         state_->solvers[c].reset(new Solver(state_->parts.components[c].mesh));
   }
 
-  /// Index interface (indices of the default vertex index map).
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
+  /// `VertexDistancePolicy` (indices of the default vertex index map).
+  void operator()(const std::vector<Index>& sources, std::vector<double>& d,
                  double radius = internal::infinity()) const
   {
     (void)radius; // a heat solve covers the whole component anyway
@@ -170,7 +166,7 @@ private:
   {
     internal::Component_meshes parts;
     std::vector<std::unique_ptr<Solver> > solvers; // null for a component without faces
-    std::vector<std::unique_ptr<const internal::Mesh_arrays> > fallback_arrays; // built on demand
+    std::vector<std::unique_ptr<const Mesh_arrays> > fallback_arrays; // built on demand
     Warning_callback warn;
     std::size_t max_separate = 32;
     std::size_t fallbacks = 0;
@@ -212,8 +208,8 @@ private:
     }
     const Component_surface_mesh& mesh = st.parts.components[ci].mesh;
     if(!st.fallback_arrays[ci])
-      st.fallback_arrays[ci].reset(new internal::Mesh_arrays(internal::make_mesh_arrays(mesh)));
-    std::vector<internal::Mesh_arrays::index> s(sources.begin(), sources.end());
+      st.fallback_arrays[ci].reset(new Mesh_arrays(make_mesh_arrays(mesh)));
+    std::vector<Index> s(sources.begin(), sources.end());
     internal::edge_dijkstra(*st.fallback_arrays[ci], s, local);
     return false;
   }

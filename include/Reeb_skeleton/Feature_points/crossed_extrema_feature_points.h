@@ -8,11 +8,14 @@
 #define REEB_SKELETON_FEATURE_POINTS_CROSSED_EXTREMA_FEATURE_POINTS_H
 
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/Mesh_context.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/check_input.h>
+#include <Reeb_skeleton/internal/with_policies.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,8 +85,7 @@ inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const
   return e;
 }
 
-/// SPEC section 1 steps 1-2 on indices.  `dist(sources, d, radius)` is a
-/// multi-source distance (see `Index_distance`).
+/// SPEC section 1 steps 1-2 on indices.  `dist` is a `VertexDistancePolicy`.
 template <class Distance>
 Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
                                            Mesh_arrays::index nc, const Distance& dist,
@@ -213,9 +215,18 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
 
 inline void check_epsilon(double epsilon)
 {
-  if(!(epsilon > 0. && epsilon < 1.))
+  if(!(epsilon > 0. && epsilon < 1.)) {
+    std::ostringstream os;
+    os << "epsilon must lie in (0, 1), got " << epsilon;
+    throw Bad_input(Input_problem::invalid_parameter, os.str());
+  }
+}
+
+inline void check_diameter_iterations(int iterations)
+{
+  if(iterations < 0)
     throw Bad_input(Input_problem::invalid_parameter,
-                    "epsilon must lie in (0, 1), got " + std::to_string(epsilon));
+                    "diameter_iterations must be >= 0, got " + std::to_string(iterations));
 }
 
 } // namespace internal
@@ -240,12 +251,14 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const double epsilon = choose_parameter(get_parameter(np, internal_np::epsilon), 0.05);
   const int iterations = choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8);
   internal::check_epsilon(epsilon);
-  internal::Mesh_context<TriangleMesh> ctx(tm, np);
-  const internal::Crossed_extrema r = internal::with_distance(ctx, np, [&](const auto& dist) {
-    return internal::crossed_extrema_on_indices(ctx.a(), ctx.component, ctx.number_of_components, dist,
-                                                epsilon, iterations);
+  internal::check_diameter_iterations(iterations);
+  check_input(tm, np);
+  const Indexed_mesh<TriangleMesh> mesh(tm, np);
+  const internal::Crossed_extrema r = internal::with_distance(mesh, np, [&](const auto& dist) {
+    return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
+                                                dist, epsilon, iterations);
   });
-  for(auto v : r.points) *out++ = ctx.vertex[v];
+  for(auto v : r.points) *out++ = mesh.vertex(v);
   return out;
 }
 

@@ -9,7 +9,8 @@
 
 #include <Reeb_skeleton/Curvature/Tailor_curvature.h>
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/Mesh_context.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/check_input.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -150,7 +151,7 @@ double curvature_threshold_of(const NamedParameters& np)
 /// a `Tailor_curvature` sharing the context's arrays (its radii, reference
 /// length and number of threads from `np`).
 template <class TriangleMesh, class NamedParameters, class F>
-decltype(auto) with_curvature(const Mesh_context<TriangleMesh>& ctx, const NamedParameters& np, F&& f)
+decltype(auto) with_curvature(const Indexed_mesh<TriangleMesh>& mesh, const NamedParameters& np, F&& f)
 {
   auto&& p = parameters::get_parameter_reference(np, internal_np::curvature_policy);
   typedef std::remove_cv_t<std::remove_reference_t<decltype(p)> > P;
@@ -158,7 +159,7 @@ decltype(auto) with_curvature(const Mesh_context<TriangleMesh>& ctx, const Named
     using parameters::choose_parameter;
     using parameters::get_parameter;
     const Tailor_curvature<TriangleMesh> tailor(
-      ctx.tm, ctx.arrays,
+      mesh.mesh(), mesh.shared_arrays(),
       to_radii(choose_parameter(get_parameter(np, internal_np::tailor_radii),
                                 Tailor_curvature<TriangleMesh>::default_radii())),
       choose_parameter(get_parameter(np, internal_np::reference_length), -1.),
@@ -195,19 +196,18 @@ template <class TriangleMesh, class OutputIterator,
 OutputIterator curvature_feature_points(const TriangleMesh& tm, OutputIterator out,
                                         const NamedParameters& np = parameters::default_values())
 {
-  internal::Mesh_context<TriangleMesh> ctx(tm, np);
-  const internal::Curvature_regions r = internal::with_curvature(ctx, np, [&](const auto& policy) {
+  check_input(tm, np);
+  const Indexed_mesh<TriangleMesh> mesh(tm, np);
+  const internal::Curvature_regions r = internal::with_curvature(mesh, np, [&](const auto& policy) {
     typedef std::remove_cv_t<std::remove_reference_t<decltype(policy)> > Policy;
     const double threshold = internal::curvature_threshold_of<Policy>(np);
-    std::vector<double> k(ctx.a().number_of_real_vertices, 0.);
-    policy(boost::make_iterator_property_map(k.begin(), ctx.vim));
-    return internal::curvature_regions(ctx.a(), k, threshold);
+    return internal::curvature_regions(mesh.arrays(), internal::checked_curvature(mesh, policy), threshold);
   });
   auto region_map = parameters::get_parameter(np, internal_np::feature_region_map);
   if constexpr(!std::is_same<decltype(region_map), CGAL::internal_np::Param_not_found>::value) {
-    for(std::size_t v = 0; v < ctx.vertex.size(); ++v) put(region_map, ctx.vertex[v], int(r.region[v]));
+    for(std::size_t v = 0; v < r.region.size(); ++v) put(region_map, mesh.vertex(Index(v)), int(r.region[v]));
   }
-  for(auto v : r.representative) *out++ = ctx.vertex[v];
+  for(auto v : r.representative) *out++ = mesh.vertex(v);
   return out;
 }
 

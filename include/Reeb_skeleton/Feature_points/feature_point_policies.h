@@ -3,10 +3,11 @@
 //
 // Models of `FeaturePointPolicy`: the feature-point stage of a composed
 // method (named parameter `feature_point_policy`).  A model is a small
-// function object; the composed methods call it with their mesh context and
-// their distance policy:
+// function object; the composed methods call it with their indexed mesh and
+// their distance policy (doc/concepts.md):
 //
-//   std::vector<index> operator()(const internal::Mesh_context<TM>&, const Distance&) const;
+//   template <class TriangleMesh, class Distance>
+//   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>&, const Distance&) const;
 //
 // returning feature points as vertex indices, in a deterministic order.
 
@@ -36,18 +37,19 @@ public:
     : epsilon_(epsilon), iterations_(diameter_iterations)
   {
     internal::check_epsilon(epsilon);
+    internal::check_diameter_iterations(diameter_iterations);
   }
 
   template <class TriangleMesh, class Distance>
-  std::vector<internal::Mesh_arrays::index> operator()(const internal::Mesh_context<TriangleMesh>& ctx,
-                                                      const Distance& distance) const
+  std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance& distance) const
   {
-    return internal::crossed_extrema_on_indices(ctx.a(), ctx.component, ctx.number_of_components, distance,
-                                                epsilon_, iterations_)
+    return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
+                                                distance, epsilon_, iterations_)
       .points;
   }
 
   double epsilon() const { return epsilon_; }
+  int diameter_iterations() const { return iterations_; }
 
 private:
   double epsilon_;
@@ -88,22 +90,21 @@ public:
   }
 
   template <class TriangleMesh, class Distance>
-  std::vector<internal::Mesh_arrays::index> operator()(const internal::Mesh_context<TriangleMesh>& ctx,
-                                                      const Distance&) const
+  std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance&) const
   {
-    std::vector<double> k(ctx.vertex.size(), 0.);
-    auto map = boost::make_iterator_property_map(k.begin(), ctx.vim);
+    std::vector<double> k;
     double threshold;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       typedef Tailor_curvature<TriangleMesh> Tailor;
-      const Tailor tailor(ctx.tm, ctx.arrays, radii_.empty() ? Tailor::default_radii() : radii_, -1., 1);
-      tailor(map);
+      const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? Tailor::default_radii() : radii_,
+                          -1., 1);
+      k = internal::checked_curvature(mesh, tailor);
       threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
     } else {
-      (*policy_)(map);
+      k = internal::checked_curvature(mesh, *policy_);
       threshold = *threshold_;
     }
-    return internal::curvature_regions(ctx.a(), k, threshold).representative;
+    return internal::curvature_regions(mesh.arrays(), k, threshold).representative;
   }
 
 private:

@@ -12,7 +12,7 @@
 
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>

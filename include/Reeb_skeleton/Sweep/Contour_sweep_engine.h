@@ -36,7 +36,7 @@
 #ifndef REEB_SKELETON_SWEEP_CONTOUR_SWEEP_ENGINE_H
 #define REEB_SKELETON_SWEEP_CONTOUR_SWEEP_ENGINE_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 
 #include <CGAL/assertions.h>
 
@@ -58,7 +58,7 @@ struct No_contour_moment
     value_type& operator+=(const value_type&) { return *this; }
     value_type& operator-=(const value_type&) { return *this; }
   };
-  value_type operator()(const internal::Mesh_arrays&, internal::Mesh_arrays::index) const { return {}; }
+  value_type operator()(const Mesh_arrays&, Index) const { return {}; }
 };
 
 /// Visitor with every event of the sweep as a no-op; derive from it and
@@ -66,7 +66,7 @@ struct No_contour_moment
 /// `Engine` is the `Contour_sweep_engine` that calls it, for queries.
 struct Default_contour_sweep_visitor
 {
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
   /// Seed `v` is swept with no visited neighbour: contour `c` is born around it.
   template <class Engine> void start_contour(index /*v*/, index /*c*/, const Engine&) {}
   /// Before sweeping `v`: `contours` are the contours through `v`
@@ -83,6 +83,13 @@ struct Default_contour_sweep_visitor
   /// After the last vertex of a component: contour `c` remains around a
   /// boundary of the mesh (it ends at the hole).
   template <class Engine> void finish_contour(index /*c*/, const Engine&) {}
+  /// After sweeping `v` (and its other event, if any): the step closed `n`
+  /// handles of the swept region that the merges of its contours do not
+  /// count (a degenerate saddle, where the link of `v` meets one contour
+  /// along three or more arcs; see doc/contour_sweep.md).  `c` is a contour
+  /// through `v` after the step.  A faithful Reeb graph gets `n` independent
+  /// cycles there.
+  template <class Engine> void loops(index /*v*/, index /*c*/, index /*n*/, const Engine&) {}
   /// Every vertex, after the events of its step.
   template <class Engine> void finish_vertex(index /*v*/, const Engine&) {}
 };
@@ -96,7 +103,6 @@ template <class Moment = No_contour_moment>
 class Contour_sweep_engine
 {
 public:
-  typedef internal::Mesh_arrays Mesh_arrays;
   typedef Mesh_arrays::index index;
   typedef typename Moment::value_type Moment_value;
 
@@ -124,7 +130,7 @@ public:
            const std::function<void(double)>& progress = {})
   {
     const index n = a_.number_of_real_vertices;
-    const index nc = internal::connected_components(a_, component_);
+    const index nc = connected_components(a_, component_);
 
     std::vector<std::vector<index> > seeds_of(nc);
     for(index s : seeds) seeds_of[component_[s]].push_back(s);
@@ -408,10 +414,17 @@ private:
       parts = separate_curves(c);
     }
     after_change(v, b, deg);
-    if(contours_.size() == 1 && parts.size() == 1) {} // degenerate but regular
-    else if(contours_.size() == 1) vis.split(v, contours_[0], parts, *this);
-    else if(parts.size() == 1) vis.merge(v, contours_, c, *this);
+    const index m = index(contours_.size()), p = index(parts.size());
+    if(m == 1 && p == 1) {} // no change of the contours, but see below
+    else if(m == 1) vis.split(v, contours_[0], parts, *this);
+    else if(p == 1) vis.merge(v, contours_, c, *this);
     else vis.merge_split(v, contours_, parts, *this);
+    // Gluing v's cell to the swept region along its k arcs changes the Euler
+    // characteristic of the region by 1 - k; with m contours before and p
+    // after, its genus grows by (k + 1 - m - p) / 2 more than the events
+    // above account for (doc/contour_sweep.md, "Degenerate saddles").
+    const index lost = (k + 1 - m - p) / 2;
+    if(lost > 0) vis.loops(v, parts.front(), lost, *this);
     vis.finish_vertex(v, *this);
   }
 

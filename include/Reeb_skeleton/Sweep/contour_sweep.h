@@ -7,7 +7,8 @@
 #define REEB_SKELETON_SWEEP_CONTOUR_SWEEP_H
 
 #include <Reeb_skeleton/Sweep/Contour_sweep_engine.h>
-#include <Reeb_skeleton/internal/Mesh_context.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/check_input.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <vector>
@@ -16,21 +17,22 @@ namespace Reeb_skeleton {
 namespace internal {
 
 /// Forwards the engine's events with vertex descriptors instead of indices.
-template <class Visitor, class Context>
+template <class Visitor, class Mesh>
 struct Descriptor_visitor_adapter
 {
   typedef Mesh_arrays::index index;
   Visitor& vis;
-  const Context& ctx;
+  const Mesh& mesh;
 
-  template <class E> void start_contour(index v, index c, const E& e) { vis.start_contour(ctx.vertex[v], c, e); }
-  template <class E> void examine_vertex(index v, const std::vector<index>& cs, const E& e) { vis.examine_vertex(ctx.vertex[v], cs, e); }
-  template <class E> void merge(index v, const std::vector<index>& o, index c, const E& e) { vis.merge(ctx.vertex[v], o, c, e); }
-  template <class E> void split(index v, index c, const std::vector<index>& p, const E& e) { vis.split(ctx.vertex[v], c, p, e); }
-  template <class E> void merge_split(index v, const std::vector<index>& o, const std::vector<index>& p, const E& e) { vis.merge_split(ctx.vertex[v], o, p, e); }
-  template <class E> void vanish(index v, index c, const E& e) { vis.vanish(ctx.vertex[v], c, e); }
+  template <class E> void start_contour(index v, index c, const E& e) { vis.start_contour(mesh.vertex(v), c, e); }
+  template <class E> void examine_vertex(index v, const std::vector<index>& cs, const E& e) { vis.examine_vertex(mesh.vertex(v), cs, e); }
+  template <class E> void merge(index v, const std::vector<index>& o, index c, const E& e) { vis.merge(mesh.vertex(v), o, c, e); }
+  template <class E> void split(index v, index c, const std::vector<index>& p, const E& e) { vis.split(mesh.vertex(v), c, p, e); }
+  template <class E> void merge_split(index v, const std::vector<index>& o, const std::vector<index>& p, const E& e) { vis.merge_split(mesh.vertex(v), o, p, e); }
+  template <class E> void vanish(index v, index c, const E& e) { vis.vanish(mesh.vertex(v), c, e); }
   template <class E> void finish_contour(index c, const E& e) { vis.finish_contour(c, e); }
-  template <class E> void finish_vertex(index v, const E& e) { vis.finish_vertex(ctx.vertex[v], e); }
+  template <class E> void loops(index v, index c, index n, const E& e) { vis.loops(mesh.vertex(v), c, n, e); }
+  template <class E> void finish_vertex(index v, const E& e) { vis.finish_vertex(mesh.vertex(v), e); }
 };
 
 } // namespace internal
@@ -54,17 +56,17 @@ void contour_sweep(const TriangleMesh& tm, VertexFunctionMap f, Visitor& vis,
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef internal::Mesh_context<TriangleMesh> Context;
-  Context ctx(tm, np);
-  std::vector<double> values(ctx.vertex.size());
-  for(std::size_t i = 0; i < values.size(); ++i) values[i] = get(f, ctx.vertex[i]);
+  typedef Indexed_mesh<TriangleMesh> Mesh;
+  check_input(tm, np);
+  const Mesh mesh(tm, np);
+  const std::vector<double> values = internal::checked_vertex_function(mesh, f);
   // Copied: a reference to the pack's value would dangle.
-  const std::vector<typename Context::vertex_descriptor> seed_vertices =
-    choose_parameter(get_parameter(np, internal_np::sweep_seeds), std::vector<typename Context::vertex_descriptor>());
-  std::vector<internal::Mesh_arrays::index> seeds;
-  for(auto v : seed_vertices) seeds.push_back(ctx.index_of(v));
-  Contour_sweep_engine<> engine(ctx.a(), values);
-  internal::Descriptor_visitor_adapter<Visitor, Context> adapter{vis, ctx};
+  const std::vector<typename Mesh::vertex_descriptor> seed_vertices =
+    choose_parameter(get_parameter(np, internal_np::sweep_seeds), std::vector<typename Mesh::vertex_descriptor>());
+  std::vector<Index> seeds;
+  for(auto v : seed_vertices) seeds.push_back(mesh.index(v));
+  Contour_sweep_engine<> engine(mesh.arrays(), values);
+  internal::Descriptor_visitor_adapter<Visitor, Mesh> adapter{vis, mesh};
   engine.run(adapter, seeds);
 }
 

@@ -9,32 +9,35 @@
 
 #include <Reeb_skeleton/Skeleton.h>
 #include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
-#include <Reeb_skeleton/internal/Mesh_context.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/check_input.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <vector>
 
 namespace Reeb_skeleton {
-namespace internal {
 
-/// Index graph -> `Skeleton`: node points are barycentres of the owned
+/// \ingroup PkgReebSkeletonSweep
+/// Region graph -> `Skeleton`, the last step of every composed method: node
+/// points are barycentres of the owned
 /// vertices; an arc is drawn from its source's point through the centroid of
 /// the first contour of its target to the target's point.  A graph that
 /// brings its own drawing (`node_points`, `arc_polylines`) is drawn with it.
 template <class TriangleMesh, class Point>
-void index_graph_to_skeleton(const Mesh_context<TriangleMesh>& ctx, const Index_graph& g,
-                             Skeleton<TriangleMesh, Point>& sk)
+void region_graph_to_skeleton(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
+                              Skeleton<TriangleMesh, Point>& sk)
 {
   sk.clear();
   auto to_point = [](const Vec3& p) { return Point(p[0], p[1], p[2]); };
   const bool own_points = g.node_points.size() == g.nodes.size();
   const bool own_polylines = g.arc_polylines.size() == g.arcs.size();
   for(std::size_t i = 0; i < g.nodes.size(); ++i) {
-    const Graph_node_data& d = g.nodes[i];
+    const Region_node& d = g.nodes[i];
     Skeleton_node<TriangleMesh, Point> n;
     n.point = to_point(own_points ? g.node_points[i] : d.barycentre());
     n.vertices.reserve(d.vertices.size());
-    for(auto v : d.vertices) n.vertices.push_back(ctx.vertex[v]);
+    for(auto v : d.vertices) n.vertices.push_back(mesh.vertex(v));
     n.kind = d.kind;
     n.f_min = d.f_min, n.f_max = d.f_max;
     n.component = std::size_t(d.component);
@@ -50,8 +53,6 @@ void index_graph_to_skeleton(const Mesh_context<TriangleMesh>& ctx, const Index_
     add_edge(e.first, e.second, arc, sk);
   }
 }
-
-} // namespace internal
 
 /// \ingroup PkgReebSkeletonSweep
 /// Builds in `skeleton` the dual Reeb graph of the vertex function `f` (a
@@ -71,17 +72,18 @@ void dual_reeb_graph(const TriangleMesh& tm, VertexFunctionMap f, Skeleton<Trian
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  internal::Mesh_context<TriangleMesh> ctx(tm, np);
-  std::vector<double> values(ctx.vertex.size());
-  for(std::size_t i = 0; i < values.size(); ++i) values[i] = get(f, ctx.vertex[i]);
+  typedef typename Indexed_mesh<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  check_input(tm, np);
+  const Indexed_mesh<TriangleMesh> mesh(tm, np);
+  const std::vector<double> values = internal::checked_vertex_function(mesh, f);
   // Copied: a reference to the pack's value would dangle.
-  const std::vector<typename internal::Mesh_context<TriangleMesh>::vertex_descriptor> seed_vertices =
-    choose_parameter(get_parameter(np, internal_np::sweep_seeds), std::vector<typename internal::Mesh_context<TriangleMesh>::vertex_descriptor>());
-  std::vector<internal::Mesh_arrays::index> seeds;
-  for(auto v : seed_vertices) seeds.push_back(ctx.index_of(v));
-  const internal::Index_graph g = internal::build_dual_reeb_graph(ctx.a(), values, seeds);
-  internal::index_graph_to_skeleton(ctx, g, skeleton);
-  for(std::size_t i = 0; i < g.owner.size(); ++i) put(vertex_node, ctx.vertex[i], std::size_t(g.owner[i]));
+  const std::vector<vertex_descriptor> seed_vertices =
+    choose_parameter(get_parameter(np, internal_np::sweep_seeds), std::vector<vertex_descriptor>());
+  std::vector<Index> seeds;
+  for(auto v : seed_vertices) seeds.push_back(mesh.index(v));
+  const Region_graph g = internal::build_dual_reeb_graph(mesh.arrays(), values, seeds);
+  region_graph_to_skeleton(mesh, g, skeleton);
+  for(std::size_t i = 0; i < g.owner.size(); ++i) put(vertex_node, mesh.vertex(Index(i)), std::size_t(g.owner[i]));
 }
 
 } // namespace Reeb_skeleton

@@ -11,7 +11,10 @@
 #include <Reeb_skeleton/Skeleton.h>
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
 #include <Reeb_skeleton/Sweep/internal/Ring_expansion_builder.h>
-#include <Reeb_skeleton/internal/Mesh_context.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/check_input.h>
+#include <Reeb_skeleton/internal/with_policies.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -44,25 +47,26 @@ void ring_expansion_graph(const TriangleMesh& tm, const VertexRange& representat
                           Skeleton<TriangleMesh, Point>& skeleton, VertexNodeMap vertex_node,
                           const NamedParameters& np = parameters::default_values())
 {
-  typedef internal::Mesh_arrays::index index;
-  internal::Mesh_context<TriangleMesh> ctx(tm, np);
+  typedef Index index;
+  check_input(tm, np);
+  const Indexed_mesh<TriangleMesh> mesh(tm, np);
   std::vector<index> features;
-  for(auto v : representatives) features.push_back(ctx.index_of(v));
+  for(auto v : representatives) features.push_back(mesh.index(v));
   std::sort(features.begin(), features.end());
   features.erase(std::unique(features.begin(), features.end()), features.end());
   std::vector<double> d;
-  internal::with_distance<Ring_distance>(ctx, np, [&](const auto& dist) {
-    dist(features, d);
+  internal::with_distance<Ring_distance>(mesh, np, [&](const auto& dist) {
+    internal::checked_distances(dist, features, d, std::size_t(mesh.number_of_vertices()));
     return 0;
   });
   std::vector<double> order;
   std::vector<index> seeds;
   std::vector<char> representative;
-  internal::ring_expansion_order(ctx.a(), features, d, order, seeds, representative);
-  const internal::Index_graph g =
-    internal::build_ring_expansion_graph(ctx.a(), order, seeds, representative, order);
-  internal::index_graph_to_skeleton(ctx, g, skeleton);
-  for(std::size_t i = 0; i < g.owner.size(); ++i) put(vertex_node, ctx.vertex[i], std::size_t(g.owner[i]));
+  internal::ring_expansion_order(mesh.arrays(), features, d, order, seeds, representative);
+  const Region_graph g =
+    internal::build_ring_expansion_graph(mesh.arrays(), order, seeds, representative, order);
+  region_graph_to_skeleton(mesh, g, skeleton);
+  for(std::size_t i = 0; i < g.owner.size(); ++i) put(vertex_node, mesh.vertex(Index(i)), std::size_t(g.owner[i]));
 }
 
 } // namespace Reeb_skeleton

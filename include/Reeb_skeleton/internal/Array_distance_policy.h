@@ -2,16 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Shared implementation of the distance policies that run on `Mesh_arrays`
-// (edge Dijkstra, edge count).  Besides the `VertexDistancePolicy` interface
-// on vertex descriptors and property maps, they offer an index interface that
-// the package's stages use to avoid converting back and forth.
+// (edge Dijkstra, edge count): the arrays are built in the constructor, or
+// shared with the `Indexed_mesh` of a stage.
 
 #ifndef REEB_SKELETON_INTERNAL_ARRAY_DISTANCE_POLICY_H
 #define REEB_SKELETON_INTERNAL_ARRAY_DISTANCE_POLICY_H
 
-#include <Reeb_skeleton/internal/Distance_policy_interface.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -24,36 +22,34 @@ namespace internal {
 
 template <class TriangleMesh, class Kernel_function>
 class Array_distance_policy
-  : public Distance_policy_interface<Array_distance_policy<TriangleMesh, Kernel_function>, TriangleMesh>
 {
-  typedef Distance_policy_interface<Array_distance_policy<TriangleMesh, Kernel_function>, TriangleMesh> Base;
-
 public:
-  typedef Mesh_arrays::index index;
-
   /// Copies the connectivity (and the points of `vertex_point_map(np)`) of `tm`.
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Array_distance_policy(const TriangleMesh& tm,
                                  const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
+    typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type Traits;
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
-    arrays_ = std::make_shared<const Mesh_arrays>(make_mesh_arrays(tm, vpm, this->vim_));
+    arrays_ = std::make_shared<const Mesh_arrays>(
+      make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm),
+                       choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits))));
   }
 
-  /// Reuses arrays already built from `tm` with its default vertex index map.
-  Array_distance_policy(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays)
-    : Base(tm), arrays_(std::move(arrays))
+  /// Shares arrays built from `tm` with its default vertex index map
+  /// (e.g. `Indexed_mesh::shared_arrays()`).
+  Array_distance_policy(const TriangleMesh&, std::shared_ptr<const Mesh_arrays> arrays)
+    : arrays_(std::move(arrays))
   {}
 
-  /// Index interface (indices of the default vertex index map).
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
-                 double radius = infinity()) const
+  /// `VertexDistancePolicy`.
+  void operator()(const std::vector<Index>& sources, std::vector<double>& distances,
+                  double radius = infinity()) const
   {
-    Kernel_function()(*arrays_, sources, d, radius);
+    Kernel_function()(*arrays_, sources, distances, radius);
   }
 
   const Mesh_arrays& arrays() const { return *arrays_; }
@@ -65,14 +61,18 @@ private:
 
 struct Edge_dijkstra_kernel
 {
-  void operator()(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& s,
-                  std::vector<double>& d, double r) const { edge_dijkstra(a, s, d, r); }
+  void operator()(const Mesh_arrays& a, const std::vector<Index>& s, std::vector<double>& d, double r) const
+  {
+    edge_dijkstra(a, s, d, r);
+  }
 };
 
 struct Edge_count_kernel
 {
-  void operator()(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& s,
-                  std::vector<double>& d, double r) const { edge_count_distance(a, s, d, r); }
+  void operator()(const Mesh_arrays& a, const std::vector<Index>& s, std::vector<double>& d, double r) const
+  {
+    edge_count_distance(a, s, d, r);
+  }
 };
 
 } // namespace internal

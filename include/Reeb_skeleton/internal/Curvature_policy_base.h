@@ -8,7 +8,7 @@
 #ifndef REEB_SKELETON_INTERNAL_CURVATURE_POLICY_BASE_H
 #define REEB_SKELETON_INTERNAL_CURVATURE_POLICY_BASE_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
@@ -39,9 +39,11 @@ protected:
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
+    typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type Traits;
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
-    arrays_ = std::make_shared<const Mesh_arrays>(make_mesh_arrays(tm, vpm, vim_));
+    arrays_ = std::make_shared<const Mesh_arrays>(
+      make_mesh_arrays(tm, vpm, vim_, choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits))));
     triangles_ = make_triangle_arrays(*arrays_);
   }
 

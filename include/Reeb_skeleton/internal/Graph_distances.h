@@ -12,7 +12,7 @@
 #ifndef REEB_SKELETON_INTERNAL_GRAPH_DISTANCES_H
 #define REEB_SKELETON_INTERNAL_GRAPH_DISTANCES_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 
 #include <functional>
 #include <limits>

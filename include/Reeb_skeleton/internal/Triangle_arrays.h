@@ -13,7 +13,7 @@
 #ifndef REEB_SKELETON_INTERNAL_TRIANGLE_ARRAYS_H
 #define REEB_SKELETON_INTERNAL_TRIANGLE_ARRAYS_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 
 #include <algorithm>
 #include <array>

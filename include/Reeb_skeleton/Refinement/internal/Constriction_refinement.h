@@ -7,7 +7,9 @@
 #ifndef REEB_SKELETON_REFINEMENT_INTERNAL_CONSTRICTION_REFINEMENT_H
 #define REEB_SKELETON_REFINEMENT_INTERNAL_CONSTRICTION_REFINEMENT_H
 
+#include <Reeb_skeleton/Refinement/Constriction_options.h>
 #include <Reeb_skeleton/Refinement/low_pass_filter.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
 
 #include <algorithm>
@@ -18,40 +20,18 @@
 namespace Reeb_skeleton {
 namespace internal {
 
-/// Options of the constriction detection (doc/constrictions.md).  Only
-/// `cutoff` is a named parameter of the methods (`cutoff_frequency`); the
-/// other defaults were chosen on procedural shapes and the segmentation
-/// benchmark together (doc/constrictions.md, "Options and tuning").
-struct Constriction_options
-{
-  std::size_t cutoff = 10;          ///< low-pass cutoff f (cycles over a node)
-  double min_depth = 0.5;           ///< a minimum is at least this fraction as deep as the node's deepest
-  double min_prominence = 0.5;      ///< and rises by this fraction of that depth on both sides
-  double min_part_fraction = 0.1;   ///< a part keeps at least this fraction of its node's vertices
-  std::size_t min_part_vertices = 8;
-  std::size_t min_samples = 16;     ///< nodes with fewer closed contours are not analysed
-  /// A minimum's filtered concavity times the mean squared radius of its
-  /// contour (a dimensionless depth, -K r^2; -r r'' on a surface of
-  /// revolution) is at least this.  The relative tests above are scale-free
-  /// but always find minima, also in the rounding noise of K along a
-  /// cylinder (|K r^2| ~ 0.01) or a coarse tube (0.07 - 0.21 on the plier
-  /// and octopus of the segmentation benchmark); the necks and joints of the
-  /// procedural tests give 0.5 - 3.
-  double min_scaled_depth = 0.25;
-};
-
 /// The concavity curve of one node of the dual Reeb graph.
 struct Index_concavity_curve
 {
   Mesh_arrays::index node = -1;           ///< node of the dual Reeb graph
-  std::vector<std::size_t> records;       ///< indices into Index_graph::contours, in sweep order
+  std::vector<std::size_t> records;       ///< indices into Region_graph::contours, in sweep order
   std::vector<double> raw, filtered;      ///< O(delta(v)) and its low-pass version
 };
 
 struct Index_constriction
 {
   Mesh_arrays::index node = -1;           ///< node of the dual Reeb graph it subdivides
-  std::size_t record = 0;                 ///< its contour, an index into Index_graph::contours
+  std::size_t record = 0;                 ///< its contour, an index into Region_graph::contours
   std::size_t position = 0;               ///< position of its vertex in the node's vertex list
   double filtered = 0.;                   ///< filtered concavity at the constriction
   Mesh_arrays::index before = -1, after = -1; ///< the parts it separates (after refinement)
@@ -60,7 +40,7 @@ struct Index_constriction
 
 /// Concavity curves: per node, the closed contours in sweep order and
 /// O = min(mean Gaussian curvature, 0) (paper eq. 10).
-inline std::vector<Index_concavity_curve> concavity_curves(const Index_graph& g, std::size_t cutoff)
+inline std::vector<Index_concavity_curve> concavity_curves(const Region_graph& g, std::size_t cutoff)
 {
   std::vector<Index_concavity_curve> curves(g.nodes.size());
   for(std::size_t n = 0; n < curves.size(); ++n) curves[n].node = Mesh_arrays::index(n);
@@ -138,7 +118,7 @@ inline double mean_squared_radius(const Mesh_arrays& a, const std::vector<Mesh_a
 /// `g` is rewritten into the enhanced skeleton (parts); `curves` receives
 /// the concavity curves of the nodes of the dual Reeb graph.
 inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays& a, const std::vector<double>& f,
-                                                              Index_graph& g, const Constriction_options& opt,
+                                                              Region_graph& g, const Constriction_options& opt,
                                                               std::vector<Index_concavity_curve>& curves)
 {
   typedef Mesh_arrays::index index;
@@ -153,7 +133,7 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
     // The contours of a root node are discs growing around the seed of the
     // sweep, not cross-sections of a part: a concave one is no constriction.
     if(c.records.size() < opt.min_samples || g.nodes[c.node].born_at_seed) continue;
-    const Graph_node_data& node = g.nodes[c.node];
+    const Region_node& node = g.nodes[c.node];
     const std::size_t n = node.vertices.size();
     const std::size_t min_part = std::max(opt.min_part_vertices, std::size_t(opt.min_part_fraction * double(n)));
     // Position of each vertex in its node's list, for the records of this node.
@@ -185,18 +165,18 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
   }
 
   // Rebuild the graph: node n becomes parts[n][0 .. m].
-  Index_graph refined;
+  Region_graph refined;
   refined.owner.assign(g.owner.size(), -1);
   refined.order = g.order;
   std::vector<std::vector<index> > parts(g.nodes.size());
   for(std::size_t n = 0; n < g.nodes.size(); ++n) {
-    const Graph_node_data& old = g.nodes[n];
+    const Region_node& old = g.nodes[n];
     std::vector<std::size_t> cuts(1, 0);
     for(std::size_t k : of_node[n]) cuts.push_back(all[k].position);
     cuts.push_back(old.vertices.size());
     const std::size_t m = cuts.size() - 1;
     for(std::size_t i = 0; i < m; ++i) {
-      Graph_node_data d;
+      Region_node d;
       d.component = old.component;
       // The part that holds the node's defining end keeps its kind.
       const bool keeps_end = old.kind == Node_kind::terminal || old.kind == Node_kind::boundary;

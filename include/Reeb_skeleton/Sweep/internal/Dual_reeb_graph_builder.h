@@ -11,6 +11,7 @@
 
 #include <Reeb_skeleton/Skeleton.h>
 #include <Reeb_skeleton/Sweep/Contour_sweep_engine.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
 
 #include <array>
 #include <cstddef>
@@ -49,59 +50,13 @@ struct Contour_centroid_moment
   }
 };
 
-/// The contour delta(v) of one sweep step, as the paper's geometric analysis
-/// (section 7) needs it.
-struct Contour_record
-{
-  Mesh_arrays::index vertex = -1;  ///< the swept vertex v
-  Mesh_arrays::index node = -1;    ///< the node v belongs to
-  Mesh_arrays::index size = 0;     ///< real mesh edges crossed
-  bool simple = false;             ///< closed contour (every vertex of degree 2)
-  Vec3 centroid = {{0., 0., 0.}};
-  double mean_scalar = 0.;         ///< mean of the scalar over the contour
-};
-
-struct Graph_node_data
-{
-  std::vector<Mesh_arrays::index> vertices; // in sweep order
-  Node_kind kind = Node_kind::branch;
-  bool born_at_seed = false;
-  double f_min = std::numeric_limits<double>::infinity();
-  double f_max = -std::numeric_limits<double>::infinity();
-  Vec3 sum = {{0., 0., 0.}};
-  Vec3 entry = {{0., 0., 0.}}; // centroid of its first contour
-  Mesh_arrays::index component = 0;
-
-  Vec3 barycentre() const
-  {
-    const double n = vertices.empty() ? 1. : double(vertices.size());
-    return {{sum[0] / n, sum[1] / n, sum[2] / n}};
-  }
-};
-
-/// The graph on indices: what every stage after the sweep consumes.
-struct Index_graph
-{
-  std::vector<Graph_node_data> nodes;
-  std::vector<std::pair<Mesh_arrays::index, Mesh_arrays::index> > arcs; // (earlier, later)
-  std::vector<Mesh_arrays::index> owner;   // per real vertex: its node
-  std::vector<Mesh_arrays::index> order;   // the vertices in sweep order
-  std::vector<Contour_record> contours;    // per sweep step, in sweep order (optional)
-  // Optional drawing, for builders whose nodes are not placed at the
-  // barycentre of their vertices or whose arcs run through more than one
-  // contour (the ring expansion).  Used only while their sizes match `nodes`
-  // and `arcs`, so a stage that rebuilds the graph (refinement) drops them.
-  std::vector<Vec3> node_points;
-  std::vector<std::vector<Vec3> > arc_polylines;
-};
-
 class Dual_reeb_graph_builder : public Default_contour_sweep_visitor
 {
 public:
   typedef Mesh_arrays::index index;
   typedef Contour_centroid_moment::value_type Moment;
 
-  Dual_reeb_graph_builder(Index_graph& g, bool record_contours)
+  Dual_reeb_graph_builder(Region_graph& g, bool record_contours)
     : g_(g), record_(record_contours)
   {}
 
@@ -117,6 +72,7 @@ public:
 
   template <class Engine> void examine_vertex(index v, const std::vector<index>& cs, const Engine& e)
   {
+    arcs_before_step_ = g_.arcs.size();
     // At a merge, v becomes the first vertex of the merged region (see merge()).
     if(cs.size() != 1) { pending_ = v; return; }
     own(v, node_[cs[0]], e);
@@ -161,13 +117,31 @@ public:
   }
 
   template <class Engine> void vanish(index, index c, const Engine&) { end(node_[c], Node_kind::terminal); }
+
+  /// `n` handles closed at v without a merge: as in the Reeb graph, where the
+  /// contour splits and its pieces merge again at the same level, the
+  /// regions before and after v are joined by n + 1 arcs (n cycles).  After
+  /// a merge or split at v, its last arc is doubled n times instead.
+  template <class Engine> void loops(index, index c, index n, const Engine& e)
+  {
+    if(g_.arcs.size() == arcs_before_step_) {
+      const index o = node_[c];
+      end(o, Node_kind::branch);
+      const index next = new_node(g_.nodes[o].component, e.contour_moment(c));
+      for(index i = 0; i <= n; ++i) arc(o, next);
+      bind(c, next);
+    } else {
+      const auto last = g_.arcs.back();
+      for(index i = 0; i < n; ++i) g_.arcs.push_back(last);
+    }
+  }
   template <class Engine> void finish_contour(index c, const Engine&) { end(node_[c], Node_kind::boundary); }
 
 private:
   index new_node(index component, const Moment& entry)
   {
     g_.nodes.emplace_back();
-    Graph_node_data& d = g_.nodes.back();
+    Region_node& d = g_.nodes.back();
     d.component = component;
     if(entry.count > 0) d.entry = {{entry.x / entry.count, entry.y / entry.count, entry.z / entry.count}};
     return index(g_.nodes.size()) - 1;
@@ -185,7 +159,7 @@ private:
 
   template <class Engine> void own(index v, index n, const Engine& e)
   {
-    Graph_node_data& d = g_.nodes[n];
+    Region_node& d = g_.nodes[n];
     d.vertices.push_back(v);
     const double fv = e.function()[v];
     if(fv < d.f_min) d.f_min = fv;
@@ -218,21 +192,22 @@ private:
     g_.contours.push_back(r);
   }
 
-  Index_graph& g_;
+  Region_graph& g_;
   bool record_;
   std::vector<index> node_; // contour -> node
   index pending_ = -1;
+  std::size_t arcs_before_step_ = 0;
 };
 
 /// Runs the sweep of `f` and builds the dual Reeb graph on indices.
 /// `scalar` (optional, per real vertex) is averaged over every contour.
-inline Index_graph build_dual_reeb_graph(const Mesh_arrays& a, const std::vector<double>& f,
+inline Region_graph build_dual_reeb_graph(const Mesh_arrays& a, const std::vector<double>& f,
                                          const std::vector<Mesh_arrays::index>& seeds = {},
                                          const std::vector<double>* scalar = nullptr,
                                          bool record_contours = false,
                                          const std::function<void(double)>& progress = {})
 {
-  Index_graph g;
+  Region_graph g;
   g.owner.assign(a.number_of_real_vertices, -1);
   if(record_contours) g.contours.reserve(a.number_of_real_vertices);
   Contour_centroid_moment moment;

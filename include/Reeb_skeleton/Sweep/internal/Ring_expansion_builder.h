@@ -155,7 +155,7 @@ public:
 
   /// After the sweep: closes the last step and builds the graph.
   template <class Engine>
-  void finish(const Engine& e, const std::vector<double>& function, Index_graph& g)
+  void finish(const Engine& e, const std::vector<double>& function, Region_graph& g)
   {
     close_step(e);
     prune_and_contract();
@@ -455,7 +455,7 @@ private:
   }
 
   // ---- output ------------------------------------------------------------------
-  template <class Engine> void output(const Engine& e, const std::vector<double>& function, Index_graph& g)
+  template <class Engine> void output(const Engine& e, const std::vector<double>& function, Region_graph& g)
   {
     // Final node numbers, in order of creation.  A removed or contracted
     // node hands its vertices to the node its incoming ring set belongs to
@@ -475,12 +475,12 @@ private:
       g.owner[v] = r >= 0 ? final_of[sets_[alias(r)].start] : final_of[-2 - r];
     }
 
-    g.nodes.assign(std::size_t(count), Graph_node_data());
+    g.nodes.assign(std::size_t(count), Region_node());
     g.node_points.assign(std::size_t(count), Vec3{{0., 0., 0.}});
     for(std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node_rec& n = nodes_[i];
       if(n.removed || n.contracted) continue;
-      Graph_node_data& d = g.nodes[final_of[i]];
+      Region_node& d = g.nodes[final_of[i]];
       d.kind = n.kind;
       if(n.kind == Node_kind::saddle || n.kind == Node_kind::branch) {
         // Kinds by the arcs that remain: a union whose outgoing ring sets all
@@ -498,7 +498,7 @@ private:
     }
     g.order = e.order();
     for(index v : g.order) {
-      Graph_node_data& d = g.nodes[g.owner[v]];
+      Region_node& d = g.nodes[g.owner[v]];
       if(d.vertices.empty()) d.f_min = std::numeric_limits<double>::infinity(), d.f_max = -d.f_min;
       d.vertices.push_back(v);
       d.f_min = std::min(d.f_min, function[v]), d.f_max = std::max(d.f_max, function[v]);
@@ -572,7 +572,7 @@ private:
 /// seeds; `function` (per real vertex) gives the nodes' function ranges;
 /// `scalar` (optional) is averaged over the contours recorded when
 /// `record_contours` is set.
-inline Index_graph build_ring_expansion_graph(const Mesh_arrays& a, const std::vector<double>& order,
+inline Region_graph build_ring_expansion_graph(const Mesh_arrays& a, const std::vector<double>& order,
                                               const std::vector<Mesh_arrays::index>& seeds,
                                               const std::vector<char>& representative,
                                               const std::vector<double>& function, bool whole_steps = true,
@@ -581,7 +581,7 @@ inline Index_graph build_ring_expansion_graph(const Mesh_arrays& a, const std::v
                                               const std::function<void(double)>& progress = {},
                                               Ring_expansion_statistics* statistics = nullptr)
 {
-  Index_graph g;
+  Region_graph g;
   Contour_centroid_moment moment;
   moment.scalar = scalar;
   Contour_sweep_engine<Contour_centroid_moment> engine(a, order, moment);

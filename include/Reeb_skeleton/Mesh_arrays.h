@@ -1,7 +1,9 @@
 // Copyright (c) 2026 Reeb_skeleton developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A compact, index-based copy of the connectivity of a triangle mesh.
+// A compact, index-based copy of the connectivity of a triangle mesh: the
+// currency of the package's stages and of the policy concepts (see
+// doc/concepts.md), public so that a user can write a model.
 //
 // Why not work on the FaceGraph directly: the contour sweep and the graph
 // distances touch every halfedge a few times in tight loops.  Through BGL
@@ -11,27 +13,58 @@
 // the mesh type, and let the sweep close holes with virtual vertices without
 // touching the user's mesh.  The copy is O(n) and is made once per call.
 
-#ifndef REEB_SKELETON_INTERNAL_MESH_ARRAYS_H
-#define REEB_SKELETON_INTERNAL_MESH_ARRAYS_H
+#ifndef REEB_SKELETON_MESH_ARRAYS_H
+#define REEB_SKELETON_MESH_ARRAYS_H
+
+#include <Reeb_skeleton/exceptions.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
 
 #include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace Reeb_skeleton {
-namespace internal {
 
+/// \ingroup PkgReebSkeletonConcepts
+/// A vertex index: `get(CGAL::get_initialized_vertex_index_map(tm), v)`, in
+/// `0 .. num_vertices(tm) - 1`.  32 bits: the arrays of a mesh take half the
+/// memory of 64-bit indices, and meshes beyond that range are rejected with
+/// `Bad_input` before anything is allocated (`Input_problem::too_large`).
+typedef std::int32_t Index;
+
+/// \ingroup PkgReebSkeletonConcepts
+/// A point or vector of the arrays, in double precision.
 typedef std::array<double, 3> Vec3;
 
+namespace internal {
+
+/// The largest number of vertices or halfedges (virtual ones included) the
+/// arrays accept: the range of `Index`.  A function, so that a test can lower
+/// it to check the guard on a small mesh.
+inline std::size_t& mesh_index_limit()
+{
+  static std::size_t limit = std::size_t((std::numeric_limits<Index>::max)());
+  return limit;
+}
+
+} // namespace internal
+
+/// \ingroup PkgReebSkeletonConcepts
+/// The connectivity and geometry of a triangle mesh in contiguous arrays.
+///
 /// Vertices are numbered by the mesh's vertex index map (0 .. n-1).  Each
 /// boundary loop is capped by one *virtual* vertex (n, n+1, ...) joined to
 /// every vertex of the loop, so that the connectivity is that of a closed
@@ -42,7 +75,7 @@ typedef std::array<double, 3> Vec3;
 /// never on how a mesh type stores its halfedges.
 struct Mesh_arrays
 {
-  typedef std::int32_t index;
+  typedef Reeb_skeleton::Index index;
 
   index number_of_real_vertices = 0; ///< vertices of the input mesh
   index number_of_vertices = 0;      ///< real + virtual
@@ -63,14 +96,42 @@ struct Mesh_arrays
   const index* out_halfedges_end(index v) const { return out.data() + out_begin[v + 1]; }
 };
 
+namespace internal {
+
+/// Throws `Bad_input` (too large) unless `vertices` and `halfedges` (virtual
+/// ones included) fit in an `Index`; called before anything is allocated.
+inline void check_index_range(std::size_t vertices, std::size_t halfedges)
+{
+  const std::size_t limit = mesh_index_limit();
+  if(vertices > limit || halfedges > limit)
+    throw Bad_input(Input_problem::too_large,
+                    "the mesh has " + std::to_string(vertices) + " vertices and needs " + std::to_string(halfedges) +
+                      " halfedges (boundary caps included); at most " + std::to_string(limit) +
+                      " of each are supported (32-bit indices)");
+}
+
+} // namespace internal
+
+/// \ingroup PkgReebSkeletonConcepts
 /// Builds the arrays from any `FaceGraph` whose faces are triangles.
 /// `vim` must be a contiguous vertex index map (0 .. num_vertices-1).
-template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
-Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
+/// Coordinates are read with the kernel functors of `gt` (a model of
+/// `Kernel` whose `Point_3` is the value type of `vpm`).
+/// \throws Bad_input when the mesh exceeds the range of `Index`.
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class GeomTraits>
+Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, const GeomTraits& gt)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef Mesh_arrays::index index;
+
+  {
+    // Border halfedges each add a spoke edge (two halfedges) to the caps.
+    std::size_t border = 0;
+    for(halfedge_descriptor h : halfedges(tm))
+      if(CGAL::is_border(h, tm)) ++border;
+    internal::check_index_range(std::size_t(num_vertices(tm)), std::size_t(num_halfedges(tm)) + 2 * border);
+  }
 
   Mesh_arrays a;
   const index n = index(num_vertices(tm));
@@ -115,9 +176,12 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexI
   }
 
   a.point.resize(a.number_of_vertices);
+  const auto x = gt.compute_x_3_object();
+  const auto y = gt.compute_y_3_object();
+  const auto z = gt.compute_z_3_object();
   for(auto v : vertices(tm)) {
     const auto& p = get(vpm, v);
-    a.point[get(vim, v)] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    a.point[get(vim, v)] = {{CGAL::to_double(x(p)), CGAL::to_double(y(p)), CGAL::to_double(z(p))}};
   }
 
   // Cap each loop: border halfedge b = (x -> y) gets the face (x->y, y->z, z->x).
@@ -181,6 +245,7 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexI
   return a;
 }
 
+/// \ingroup PkgReebSkeletonConcepts
 /// Connected components of the vertices (virtual ones with their loop),
 /// numbered in order of their smallest vertex; returns the number of them.
 inline Mesh_arrays::index connected_components(const Mesh_arrays& a, std::vector<Mesh_arrays::index>& component)
@@ -208,13 +273,26 @@ inline Mesh_arrays::index connected_components(const Mesh_arrays& a, std::vector
   return nc;
 }
 
+/// \ingroup PkgReebSkeletonConcepts
+/// The arrays with the kernel of the points of `vpm`.
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
+Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  return make_mesh_arrays(tm, vpm, vim, Kernel());
+}
+
+/// \ingroup PkgReebSkeletonConcepts
+/// The arrays of `tm` with its internal point map, its vertex index map and
+/// the kernel of its points.
 template <class TriangleMesh>
 Mesh_arrays make_mesh_arrays(const TriangleMesh& tm)
 {
-  return make_mesh_arrays(tm, get(CGAL::vertex_point, tm), CGAL::get_initialized_vertex_index_map(tm));
+  typedef typename CGAL::GetGeomTraits<TriangleMesh>::type Traits;
+  return make_mesh_arrays(tm, get(CGAL::vertex_point, tm), CGAL::get_initialized_vertex_index_map(tm), Traits());
 }
 
-} // namespace internal
 } // namespace Reeb_skeleton
 
-#endif // REEB_SKELETON_INTERNAL_MESH_ARRAYS_H
+#endif // REEB_SKELETON_MESH_ARRAYS_H

@@ -1,0 +1,161 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Models of `RefinementPolicy`: the last stage of a composed method, which
+// tells the sweep what to record and then changes the region graph
+// (doc/concepts.md):
+//
+//   template <class TriangleMesh>
+//   Sweep_request request(const Indexed_mesh<TriangleMesh>&) const;
+//   template <class TriangleMesh, class Result>
+//   void operator()(const Indexed_mesh<TriangleMesh>&, const Mapping&, Region_graph&, Result&) const;
+
+#ifndef REEB_SKELETON_REFINEMENT_REFINEMENT_POLICIES_H
+#define REEB_SKELETON_REFINEMENT_REFINEMENT_POLICIES_H
+
+#include <Reeb_skeleton/Curvature/Gaussian_curvature.h>
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/Mapping/Mapping.h>
+#include <Reeb_skeleton/Refinement/Constriction_options.h>
+#include <Reeb_skeleton/Refinement/internal/Constriction_refinement.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
+#include <Reeb_skeleton/exceptions.h>
+
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonRefinement
+/// Model of `RefinementPolicy` that records nothing and changes nothing: the
+/// graph builder's regions are the result.
+struct No_refinement
+{
+  template <class TriangleMesh>
+  Sweep_request request(const Indexed_mesh<TriangleMesh>&) const { return Sweep_request(); }
+
+  template <class TriangleMesh, class Result>
+  void operator()(const Indexed_mesh<TriangleMesh>&, const Mapping&, Region_graph&, Result&) const {}
+};
+
+/// \ingroup PkgReebSkeletonRefinement
+/// Model of `RefinementPolicy`: Tierny et al.'s constriction approximation
+/// (section 7).  The sweep records its closed contours with the mean
+/// curvature along each; per node, the concavity curve O = min(mean K, 0) is
+/// low-pass filtered, and the node is subdivided at the contours of its
+/// strong minima (`Constriction_options`, doc/constrictions.md).  The
+/// constrictions and concavity curves go to the result (`Skeleton_result`).
+///
+/// \tparam CurvaturePolicy a `VertexCurvaturePolicy` bound to the mesh, kept
+/// by reference; `void` (default): `Gaussian_curvature`, built on the arrays
+/// of the method's `Indexed_mesh`.
+template <class CurvaturePolicy = void>
+class Constriction_refinement
+{
+  typedef std::conditional_t<std::is_void<CurvaturePolicy>::value, int, CurvaturePolicy> Policy_type;
+
+public:
+  explicit Constriction_refinement(const Constriction_options& options = Constriction_options())
+    : options_(options), policy_(nullptr)
+  {
+    static_assert(std::is_void<CurvaturePolicy>::value, "give the curvature policy");
+    check(options);
+  }
+
+  Constriction_refinement(const Policy_type& curvature, const Constriction_options& options = Constriction_options())
+    : options_(options), policy_(&curvature)
+  {
+    static_assert(!std::is_void<CurvaturePolicy>::value, "Constriction_refinement<void> takes no curvature policy");
+    check(options);
+  }
+
+  const Constriction_options& options() const { return options_; }
+
+  template <class TriangleMesh>
+  Sweep_request request(const Indexed_mesh<TriangleMesh>& mesh) const
+  {
+    Sweep_request r;
+    r.record_contours = true;
+    if constexpr(std::is_void<CurvaturePolicy>::value) {
+      // The mesh's arrays were built from the same vertex point map: reuse them.
+      r.contour_scalar = internal::checked_curvature(
+        mesh, Gaussian_curvature<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()));
+    } else {
+      r.contour_scalar = internal::checked_curvature(mesh, *policy_);
+    }
+    return r;
+  }
+
+  template <class TriangleMesh, class Result>
+  void operator()(const Indexed_mesh<TriangleMesh>& mesh, const Mapping& m, Region_graph& g, Result& r) const
+  {
+    std::vector<internal::Index_concavity_curve> curves;
+    const std::vector<internal::Index_constriction> cs =
+      internal::refine_at_constrictions(mesh.arrays(), m.function, g, options_, curves);
+    typedef typename Result::Graph::vertex_property_type Node;
+    typedef decltype(Node().point) Point;
+    for(const internal::Index_constriction& k : cs) {
+      const Contour_record& rec = g.contours[k.record];
+      typename decltype(r.constrictions)::value_type c;
+      c.reeb_node = std::size_t(k.node);
+      c.node_before = std::size_t(k.before), c.node_after = std::size_t(k.after);
+      c.vertex = mesh.vertex(rec.vertex);
+      c.centroid = Point(rec.centroid[0], rec.centroid[1], rec.centroid[2]);
+      c.value = m.function[rec.vertex];
+      c.concavity = k.filtered;
+      for(Index v : k.loop) c.loop.push_back(mesh.vertex(v));
+      r.constrictions.push_back(std::move(c));
+    }
+    for(const internal::Index_concavity_curve& c : curves) {
+      if(c.records.empty()) continue;
+      typename decltype(r.concavity_curves)::value_type out;
+      out.reeb_node = std::size_t(c.node);
+      for(std::size_t i : c.records) {
+        out.vertices.push_back(mesh.vertex(g.contours[i].vertex));
+        out.value.push_back(m.function[g.contours[i].vertex]);
+      }
+      out.raw = c.raw, out.filtered = c.filtered;
+      r.concavity_curves.push_back(std::move(out));
+    }
+  }
+
+private:
+  static void check(const Constriction_options& o)
+  {
+    if(o.cutoff < 1)
+      throw Bad_input(Input_problem::invalid_parameter, "cutoff_frequency must be >= 1, got 0");
+  }
+
+  Constriction_options options_;
+  const Policy_type* policy_;
+};
+
+/// \ingroup PkgReebSkeletonRefinement
+/// Model of `RefinementPolicy`: `refinement` when `enabled`, else none; a
+/// refinement switched at run time with one instantiation of the chain
+/// instead of two (what `refine_constrictions(bool)` selects).
+template <class Refinement>
+struct Optional_refinement
+{
+  Refinement refinement;
+  bool enabled;
+
+  template <class TriangleMesh>
+  Sweep_request request(const Indexed_mesh<TriangleMesh>& mesh) const
+  {
+    return enabled ? refinement.request(mesh) : Sweep_request();
+  }
+
+  template <class TriangleMesh, class Result>
+  void operator()(const Indexed_mesh<TriangleMesh>& mesh, const Mapping& m, Region_graph& g, Result& r) const
+  {
+    if(enabled) refinement(mesh, m, g, r);
+  }
+};
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_REFINEMENT_REFINEMENT_POLICIES_H

@@ -1,0 +1,208 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The chain every composed method runs:
+//   feature points -> mapping function -> sweep and region graph
+//   -> refinement -> skeleton, part maps
+// with one policy per stage (doc/concepts.md).  The methods
+// (`enhanced_topological_skeleton()`, `affine_invariant_skeleton()`, ...)
+// are this chain with their defaults; a user composes their own by calling
+// it with other policies.
+
+#ifndef REEB_SKELETON_COMPOSE_SKELETON_H
+#define REEB_SKELETON_COMPOSE_SKELETON_H
+
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/Mapping/Mapping.h>
+#include <Reeb_skeleton/Skeleton_result.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
+#include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
+#include <Reeb_skeleton/check_input.h>
+#include <Reeb_skeleton/exceptions.h>
+#include <Reeb_skeleton/internal/Stage_timer.h>
+#include <Reeb_skeleton/internal/with_policies.h>
+#include <Reeb_skeleton/parameters.h>
+
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonFeaturePoints
+/// Model of `FeaturePointPolicy` that finds none (what a composed method
+/// uses when the user gives the function to sweep).
+struct No_feature_points
+{
+  template <class TriangleMesh, class Distance>
+  std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>&, const Distance&) const { return {}; }
+};
+
+namespace internal {
+
+/// Face -> node: the node of the face's vertex swept last (the face lies
+/// inside the swept region from that step on).
+template <class TriangleMesh, class Result>
+void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Result& r)
+{
+  std::vector<Index> rank(g.order.size());
+  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
+  const TriangleMesh& tm = mesh.mesh();
+  r.face_node.assign(num_faces(tm), 0);
+  for(auto f : faces(tm)) {
+    Index last = -1;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+      const Index i = mesh.index(v);
+      if(last == -1 || rank[i] > rank[last]) last = i;
+    }
+    r.face_node[get(r.face_index_map, f)] = r.vertex_node[last];
+  }
+}
+
+/// Feature points are vertex indices of the mesh; duplicates are dropped
+/// (first occurrence kept), anything else is a broken policy.
+inline std::vector<Index> checked_feature_points(const std::vector<Index>& points, Index n)
+{
+  std::vector<Index> out;
+  std::vector<char> seen(std::size_t(n), 0);
+  for(Index v : points) {
+    if(v < 0 || v >= n)
+      throw Bad_input(Input_problem::invalid_parameter, "the feature-point policy returned vertex " +
+                                                          std::to_string(v) + " of a mesh of " + std::to_string(n) +
+                                                          " vertices");
+    if(!seen[std::size_t(v)]) seen[std::size_t(v)] = 1, out.push_back(v);
+  }
+  return out;
+}
+
+/// Writes the results into the output maps and iterators the user named.
+template <class TriangleMesh, class Result, class NamedParameters>
+void write_outputs(const Indexed_mesh<TriangleMesh>& mesh, const Result& r, const NamedParameters& np)
+{
+  using parameters::get_parameter;
+  auto vnm = get_parameter(np, internal_np::vertex_node_map);
+  if constexpr(!std::is_same<decltype(vnm), CGAL::internal_np::Param_not_found>::value)
+    for(std::size_t i = 0; i < r.vertex_node.size(); ++i) put(vnm, mesh.vertex(Index(i)), r.vertex_node[i]);
+  auto fnm = get_parameter(np, internal_np::face_node_map);
+  if constexpr(!std::is_same<decltype(fnm), CGAL::internal_np::Param_not_found>::value)
+    for(auto f : faces(mesh.mesh())) put(fnm, f, r.face_node[get(r.face_index_map, f)]);
+  auto fom = get_parameter(np, internal_np::vertex_function_output_map);
+  if constexpr(!std::is_same<decltype(fom), CGAL::internal_np::Param_not_found>::value)
+    for(std::size_t i = 0; i < r.function.size(); ++i) put(fom, mesh.vertex(Index(i)), r.function[i]);
+  auto out = get_parameter(np, internal_np::feature_points_output_iterator);
+  if constexpr(!std::is_same<decltype(out), CGAL::internal_np::Param_not_found>::value)
+    for(auto v : r.feature_points) *out++ = v;
+}
+
+/// The chain on an indexed mesh whose input was checked.
+template <class TriangleMesh, class FeaturePolicy, class MappingPolicy, class GraphBuilder, class Refinement,
+          class Distance, class NamedParameters>
+Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh, const FeaturePolicy& features,
+                                         const MappingPolicy& mapping, const GraphBuilder& builder,
+                                         const Refinement& refinement, const Distance& distance,
+                                         const NamedParameters& np, Stage_timer& timer,
+                                         Skeleton_result<TriangleMesh>& r)
+{
+  r.vertex_index_map = CGAL::get_initialized_vertex_index_map(mesh.mesh());
+  r.face_index_map = CGAL::get_initialized_face_index_map(mesh.mesh());
+  const Index n = mesh.number_of_vertices();
+
+  const std::vector<Index> points = checked_feature_points(features(mesh, distance), n);
+  timer.done("feature_points");
+  const Mapping m = mapping(mesh, distance, points);
+  if(m.function.size() != std::size_t(n) || (!m.distance.empty() && m.distance.size() != std::size_t(n)))
+    throw Bad_input(Input_problem::invalid_parameter, "the mapping policy returned " +
+                                                        std::to_string(m.function.size()) + " values for " +
+                                                        std::to_string(n) + " vertices");
+  for(std::size_t i = 0; i < m.function.size(); ++i)
+    if(!std::isfinite(m.function[i]))
+      throw Bad_input(Input_problem::non_finite_value,
+                      "the mapping function is not finite at vertex " + std::to_string(i));
+  for(Index v : m.feature_points) r.feature_points.push_back(mesh.vertex(v));
+  r.function = m.function;
+  timer.done("mapping_function");
+
+  Sweep_request request = refinement.request(mesh);
+  if(!request.contour_scalar.empty()) timer.done("curvature");
+  request.progress = timer.reporter("sweep");
+  Region_graph g = builder(mesh, m, request);
+  if(g.owner.size() != std::size_t(n))
+    throw Bad_input(Input_problem::invalid_parameter, "the graph builder assigned " + std::to_string(g.owner.size()) +
+                                                        " vertices of " + std::to_string(n));
+  for(std::size_t v = 0; v < g.owner.size(); ++v)
+    if(g.owner[v] < 0 || std::size_t(g.owner[v]) >= g.nodes.size())
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "the graph builder left vertex " + std::to_string(v) + " without a node");
+  r.reeb_graph_nodes = g.nodes.size();
+  timer.done("sweep");
+
+  refinement(mesh, m, g, r);
+  timer.done("refinement");
+
+  region_graph_to_skeleton(mesh, g, r.skeleton);
+  r.vertex_node.assign(g.owner.begin(), g.owner.end());
+  assign_face_nodes(mesh, g, r);
+  write_outputs(mesh, r, np);
+  timer.done("output");
+  return r;
+}
+
+/// `compose_on` with the set-up the public entry points share: input check,
+/// indexed mesh, timer; `f(mesh, timer, result)` runs the chain.
+template <class TriangleMesh, class NamedParameters, class F>
+Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const NamedParameters& np, F&& f)
+{
+  const Progress_callback progress =
+    parameters::choose_parameter(parameters::get_parameter(np, internal_np::progress), Progress_callback());
+  Skeleton_result<TriangleMesh> r;
+  Stage_timer timer(r.timings, progress);
+  check_input(tm, np);
+  const Indexed_mesh<TriangleMesh> mesh(tm, np);
+  timer.done("setup");
+  f(mesh, timer, r);
+  return r;
+}
+
+} // namespace internal
+
+/// \ingroup PkgReebSkeletonMethods
+/// Runs the chain of the package with the given policies: feature points
+/// (`FeaturePointPolicy`, measured with `distance`, a `VertexDistancePolicy`
+/// bound to `tm`), the mapping function (`MappingFunctionPolicy`), the sweep
+/// and its region graph (`GraphBuilderPolicy`), the refinement
+/// (`RefinementPolicy`), and returns the skeleton with its part maps.  The
+/// composed methods are this function with their defaults.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
+///   \cgalParamNBegin{progress} \cgalParamDescription{a `Progress_callback`, called per stage} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
+///     that receives the node of every vertex} \cgalParamNEnd
+///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`
+///     that receives the node of every face} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_function_output_map} \cgalParamDescription{a writable vertex property map of
+///     `double` that receives the swept function} \cgalParamNEnd
+///   \cgalParamNBegin{feature_points_output_iterator} \cgalParamDescription{an output iterator of vertex
+///     descriptors that receives the feature points} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Bad_input when `tm` is not a valid input (`check_input()`) or a
+/// policy's answer breaks its concept (naming the vertex).
+template <class TriangleMesh, class FeaturePolicy, class MappingPolicy, class GraphBuilder, class Refinement,
+          class Distance, class NamedParameters = parameters::Default_named_parameters>
+Skeleton_result<TriangleMesh> compose_skeleton(const TriangleMesh& tm, const FeaturePolicy& features,
+                                               const MappingPolicy& mapping, const GraphBuilder& builder,
+                                               const Refinement& refinement, const Distance& distance,
+                                               const NamedParameters& np = parameters::default_values())
+{
+  return internal::with_checked_mesh(tm, np, [&](const auto& mesh, auto& timer, auto& r) {
+    const internal::Checked_distance<Distance> checked{distance, std::size_t(mesh.number_of_vertices())};
+    internal::compose_on(mesh, features, mapping, builder, refinement, checked, np, timer, r);
+  });
+}
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_COMPOSE_SKELETON_H
