@@ -39,6 +39,17 @@ target_compile_features(Reeb_skeleton INTERFACE cxx_std_17)
 target_link_libraries(Reeb_skeleton INTERFACE CGAL::CGAL Eigen3::Eigen Boost::graph)
 target_compile_definitions(Reeb_skeleton INTERFACE CGAL_EIGEN3_ENABLED)
 
+# The IO component (io/include/Reeb_skeleton/IO/): mesh files with named
+# errors, and the writers of the program's outputs.  A separate target so
+# that no algorithm header can include it: the algorithms take meshes, not files.
+add_library(Reeb_skeleton_IO INTERFACE)
+add_library(Reeb_skeleton::IO ALIAS Reeb_skeleton_IO)
+set_target_properties(Reeb_skeleton_IO PROPERTIES EXPORT_NAME IO)
+target_include_directories(Reeb_skeleton_IO INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Reeb_skeleton_IO INTERFACE Reeb_skeleton)
+
 # Where the data of the project live; tests and benchmarks read them.
 set(REEB_SKELETON_DATA_DIR   "${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The collection sits next to the main checkout; a git worktree under
@@ -51,6 +62,10 @@ set(REEB_SKELETON_SHARED_DIR "${_reeb_skeleton_shared_default}"
     CACHE PATH "Collection of test meshes made by others (optional)")
 
 if(REEB_SKELETON_BUILD_TOOLS)
+  # The program's command line (CLI11) and JSON output (nlohmann-json);
+  # found here so that the tests of the program see them too.
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(tools)
 endif()
 if(REEB_SKELETON_BUILD_EXAMPLES)
@@ -65,8 +80,8 @@ endif()
 
 # ---- installation: headers + CMake package config -------------------------
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/Reeb_skeleton DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Reeb_skeleton EXPORT Reeb_skeletonTargets)
+install(DIRECTORY include/Reeb_skeleton io/include/Reeb_skeleton DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Reeb_skeleton Reeb_skeleton_IO EXPORT Reeb_skeletonTargets)
 install(EXPORT Reeb_skeletonTargets NAMESPACE Reeb_skeleton::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Reeb_skeleton)
 configure_package_config_file(cmake/Reeb_skeletonConfig.cmake.in

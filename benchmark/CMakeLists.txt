@@ -15,7 +15,7 @@ string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${REEB_SKELETON_BUILD_TYPE_UP
 
 function(reeb_skeleton_add_benchmark name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE Reeb_skeleton::Reeb_skeleton)
+  target_link_libraries(${name} PRIVATE Reeb_skeleton::IO)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
   target_compile_definitions(${name} PRIVATE
     REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}"
@@ -38,3 +38,10 @@ reeb_skeleton_add_benchmark(constriction_table constriction_table.cpp)
 # Every composition of feature points x distance x graph builder, with the
 # stability of the counts under a rigid motion (JSON lines and two tables).
 reeb_skeleton_add_benchmark(variant_benchmark variant_benchmark.cpp)
+# The Princeton measures are benchmark code; their test lives with them.
+if(BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  add_executable(test_segmentation_metrics test_segmentation_metrics.cpp)
+  target_link_libraries(test_segmentation_metrics PRIVATE Reeb_skeleton::Reeb_skeleton Catch2::Catch2WithMain)
+  add_test(NAME test_segmentation_metrics COMMAND test_segmentation_metrics)
+endif()

@@ -12,7 +12,7 @@
 
 #include "benchmark_support.h"
 
-#include <Reeb_skeleton/Segmentation/segmentation_metrics.h>
+#include "segmentation_metrics.h"
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

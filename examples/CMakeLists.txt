@@ -1,7 +1,7 @@
 # One short program per method, on Surface_mesh and on Polyhedron_3.
 function(reeb_skeleton_add_example name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE Reeb_skeleton::Reeb_skeleton)
+  target_link_libraries(${name} PRIVATE Reeb_skeleton::IO)
   target_compile_definitions(${name} PRIVATE REEB_SKELETON_DATA_DIR="${REEB_SKELETON_DATA_DIR}")
   if(BUILD_TESTING)
     add_test(NAME example_${name} COMMAND ${name})

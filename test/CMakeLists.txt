@@ -4,7 +4,7 @@ find_package(Catch2 2 REQUIRED)
 
 function(reeb_skeleton_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE Reeb_skeleton::Reeb_skeleton Catch2::Catch2WithMain)
+  target_link_libraries(${name} PRIVATE Reeb_skeleton::IO Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     REEB_SKELETON_DATA_DIR="${REEB_SKELETON_DATA_DIR}"
@@ -15,7 +15,6 @@ endfunction()
 # One line per translation unit.
 reeb_skeleton_add_test(test_sweep test_sweep.cpp)
 reeb_skeleton_add_test(test_io test_io.cpp)
-reeb_skeleton_add_test(test_segmentation_metrics test_segmentation_metrics.cpp)
 reeb_skeleton_add_test(test_procedural_shapes test_procedural_shapes.cpp)
 reeb_skeleton_add_test(test_distances test_distances.cpp)
 reeb_skeleton_add_test(test_curvature test_curvature.cpp)
@@ -25,6 +24,7 @@ reeb_skeleton_add_test(test_affine_invariant test_affine_invariant.cpp)
 if(TARGET reeb_skeleton)
   reeb_skeleton_add_test(test_cli test_cli.cpp)
   target_compile_definitions(test_cli PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
+  target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(test_cli reeb_skeleton)
 endif()
 # find_package(Reeb_skeleton) from an install prefix.

@@ -3,9 +3,10 @@
 //
 // The command-line program, run as a user would: identical output for both
 // mesh types, its files, and a one-line error with a non-zero exit code on
-// bad input.  (No CGAL header here: this TU compiles in a second.)
+// bad input.  (No CGAL header here: this TU compiles in seconds.)
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -108,7 +109,9 @@ TEST_CASE("cli: output files", "[cli]")
   CHECK(slurp(d + "/t.ply").rfind("ply\n", 0) == 0);
   CHECK(slurp(d + "/t.svg").find("<svg") != std::string::npos);
   CHECK(!slurp(d + "/t.txt").empty());
-  CHECK(slurp(d + "/t.json").find("\"count\": 1") != std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(d + "/t.json"));
+  CHECK(j["cycles"]["count"] == 1);
+  CHECK(j["vertex_parts"].size() == 2304);
 }
 
 TEST_CASE("cli: bad input gives a one-line reason and exit code 1", "[cli]")
@@ -146,11 +149,11 @@ TEST_CASE("cli: bad command lines exit with code 2", "[cli]")
   CHECK(run("'" + torus + "' --frobnicate").code == 2);
   const Run help = run("--help");
   CHECK(help.code == 0);
-  CHECK(help.out.find("usage: reeb_skeleton") != std::string::npos);
-  // An out-of-range parameter is bad input, named.
+  CHECK(help.out.find("Usage: reeb_skeleton") != std::string::npos);
+  // An out-of-range parameter is a bad command line, named with its range.
   const Run eps = run("'" + torus + "' --epsilon 1.5");
-  CHECK(eps.code == 1);
-  CHECK(eps.err.find("epsilon") != std::string::npos);
+  CHECK(eps.code == 2);
+  CHECK(eps.err.find("--epsilon: expects a number in (0, 1), got '1.5'") != std::string::npos);
 }
 
 TEST_CASE("cli: methods and policies by name", "[cli]")
@@ -161,9 +164,11 @@ TEST_CASE("cli: methods and policies by name", "[cli]")
   INFO(m.err);
   REQUIRE(m.code == 0);
   CHECK(m.out.find("method mortara: features tailor, distance ring, graph rings") != std::string::npos);
-  const std::string jm = slurp(d + "/m.json");
-  CHECK(jm.find("\"graph\": \"rings\"") != std::string::npos);
-  CHECK(jm.find("\"kind\": \"terminal\"") != std::string::npos);
+  const nlohmann::json jm = nlohmann::json::parse(slurp(d + "/m.json"));
+  CHECK(jm["parameters"]["graph"] == "rings");
+  bool terminal = false;
+  for(const auto& n : jm["nodes"]) terminal = terminal || n["kind"] == "terminal";
+  CHECK(terminal);
   const Run mc = run("'" + torus + "' --method mortara --graph contours --radii 0.02,0.04 --threshold 2.2");
   CHECK(mc.code == 0);
   CHECK(mc.out.find("graph contours") != std::string::npos);

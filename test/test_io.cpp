@@ -2,12 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Reading meshes (good and bad files, both mesh types), the in-memory input
-// check, connected components, and the writers (JSON, .seg, PLY, polylines).
+// check, connected components, and the writers (.seg, PLY, polylines).
 
 #include <catch2/catch.hpp>
 
 #include <Reeb_skeleton/IO/read_mesh.h>
-#include <Reeb_skeleton/IO/Json_writer.h>
 #include <Reeb_skeleton/IO/write_ply.h>
 #include <Reeb_skeleton/IO/write_polylines.h>
 #include <Reeb_skeleton/IO/write_segmentation.h>
@@ -654,77 +653,6 @@ TEST_CASE("check_input rejects bad meshes built in memory", "[io][check_input]")
 
 // ---------------------------------------------------------------------------
 // Writers
-
-TEST_CASE("Json_writer writes structure, escapes and numbers deterministically", "[io][json]")
-{
-  using Reeb_skeleton::IO::Json_writer;
-  {
-    std::ostringstream os;
-    Json_writer w(os);
-    w.begin_object();
-    w.member("name", "a \"b\" \\ c\n\t\x01");
-    w.member("count", std::size_t(3));
-    w.member("negative", -7);
-    w.member("ok", true);
-    w.key("nothing").null();
-    w.key("point").begin_array(true).value(0.1).value(1.0).value(-2.5e-300).end_array();
-    w.key("bad").array(std::vector<double>{std::nan(""), std::numeric_limits<double>::infinity(), 3.0});
-    w.key("empty").begin_array().end_array();
-    w.key("nested").begin_array();
-    w.begin_object().member("id", 0).key("v").array(std::vector<int>{1, 2}).end_object();
-    w.begin_object(true).member("id", 1).key("o").begin_object().end_object().end_object();
-    w.end_array();
-    w.end_object();
-    CHECK(w.complete());
-    const std::string expected =
-      "{\n"
-      "  \"name\": \"a \\\"b\\\" \\\\ c\\n\\t\\u0001\",\n"
-      "  \"count\": 3,\n"
-      "  \"negative\": -7,\n"
-      "  \"ok\": true,\n"
-      "  \"nothing\": null,\n"
-      "  \"point\": [0.1, 1, -2.5e-300],\n"
-      "  \"bad\": [null, null, 3],\n"
-      "  \"empty\": [],\n"
-      "  \"nested\": [\n"
-      "    {\n"
-      "      \"id\": 0,\n"
-      "      \"v\": [1, 2]\n"
-      "    },\n"
-      "    {\"id\": 1, \"o\": {}}\n"
-      "  ]\n"
-      "}\n";
-    CHECK(os.str() == expected);
-  }
-  {
-    std::ostringstream os;
-    Json_writer w(os, 0);
-    w.begin_array().value("x").begin_object().member("k", 1.5).end_object().end_array();
-    CHECK(os.str() == "[\"x\",{\"k\":1.5}]");
-  }
-  // Round trip of doubles, and UTF-8 handling.
-  for(double x : {0.1, 1.0 / 3.0, 2.0 / 3.0 * 1e-17, 123456789.123456789, -0.0, 5e-324, 1.7976931348623157e308}) {
-    std::ostringstream os;
-    Json_writer(os, 0).value(x);
-    CHECK(std::strtod(os.str().c_str(), nullptr) == x);
-  }
-  CHECK(Json_writer::quote("caf\xc3\xa9") == "\"caf\xc3\xa9\"");
-  CHECK(Json_writer::quote("bad\xff byte") == "\"bad\\ufffd byte\"");
-  CHECK(Json_writer::quote("\xe2\x82") == "\"\\ufffd\\ufffd\"");
-  // Misuse.
-  {
-    std::ostringstream os;
-    Json_writer w(os);
-    w.begin_object();
-    CHECK_THROWS_AS(w.value(1), std::logic_error);
-    CHECK_THROWS_AS(w.end_array(), std::logic_error);
-    w.key("a");
-    CHECK_THROWS_AS(w.key("b"), std::logic_error);
-    CHECK_THROWS_AS(w.end_object(), std::logic_error);
-    w.value(1).end_object();
-    CHECK_THROWS_AS(w.value(2), std::logic_error);
-  }
-}
 
 TEST_CASE("segmentation files round-trip", "[io][seg]")
 {

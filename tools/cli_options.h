@@ -1,15 +1,30 @@
 // Copyright (c) 2026 Reeb_skeleton developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Command-line options of the `reeb_skeleton` program.
+// Command-line options of the `reeb_skeleton` program, parsed by CLI11
+// (`--opt value` and `--opt=value`, help generated from the declarations).
+//
+// Every value is checked here, before the mesh is read: a value out of its
+// range is a usage error (exit code 2) that names the option and the range.
+// Numbers are checked by our own validators rather than CLI11's `Range`,
+// whose message prints bounds as "%f" and which lets "nan" through; integers
+// are read from the text, so "-3" or "2^63" cannot wrap.
+//
+// To add an option: a field in `Options`, one `add_option` / `add_flag` line
+// in `add_options`, and (if a policy ignores it) one line in `ignored_options`.
 
 #ifndef REEB_SKELETON_TOOLS_CLI_OPTIONS_H
 #define REEB_SKELETON_TOOLS_CLI_OPTIONS_H
 
+#include <CLI/CLI.hpp>
+
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace reeb_skeleton_cli {
@@ -30,122 +45,222 @@ struct Options
   std::string mesh_type = "surface_mesh";
   double epsilon = 0.05;
   std::size_t cutoff = 10;
-  int refine = -1; // -1: the method's default
+  int refine = -1;           // -1: the method's default
   std::vector<double> radii; // Tailor radii (empty: default)
   bool has_threshold = false;
   double threshold = 0.;
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
-  int progress = -1; // -1: automatic (large meshes), 0: never, 1: always
+  int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
   bool help = false;
+  std::string help_text;
+  std::set<std::string> given; // long names of the options on the command line
+
+  bool was_given(const std::string& name) const { return given.count(name) > 0; }
+
+  /// The output files asked for, with their option names.
+  std::vector<std::pair<std::string, std::string> > outputs() const
+  {
+    std::vector<std::pair<std::string, std::string> > r;
+    for(const auto& o : {std::make_pair("--json", &json), std::make_pair("--segmentation", &segmentation),
+                         std::make_pair("--ply", &ply), std::make_pair("--polylines", &polylines),
+                         std::make_pair("--concavity", &concavity)})
+      if(!o.second->empty()) r.emplace_back(o.first, *o.second);
+    return r;
+  }
 };
 
-inline const char* usage()
+// ---- validators -------------------------------------------------------------
+
+/// `x` as "%g" (messages never print 0.000000 for 1e-7).
+inline std::string format_g(double x)
 {
-  return
-    "usage: reeb_skeleton MESH [options]\n"
-    "\n"
-    "Computes a topological skeleton of the triangle mesh MESH (OFF, OBJ, PLY or STL)\n"
-    "and prints a summary; writes the files asked for.\n"
-    "\n"
-    "method:\n"
-    "  --method NAME         tierny: enhanced topological skeleton (default; crossed,\n"
-    "                        dijkstra, contours, refined) | mortara: affine-invariant\n"
-    "                        skeleton (tailor, ring, rings, not refined)\n"
-    "  --features NAME       crossed (crossed extrema) | tailor (high-curvature regions)\n"
-    "  --distance NAME       dijkstra | heat | exact | ring\n"
-    "  --graph NAME          contours (dual Reeb graph) | rings (ring expansion)\n"
-    "                        (these three override the method's defaults)\n"
-    "  --epsilon E           crossed extrema: neighbourhood, fraction of the diameter (0.05)\n"
-    "  --radii R1,R2,...     tailor: radii, fractions of the mesh size (0.01,0.02,0.04)\n"
-    "  --threshold T         tailor: angle threshold in radians (0.75 pi = 2.356)\n"
-    "  --cutoff F            low-pass cutoff of the concavity curves (10)\n"
-    "  --refine | --no-refine  subdivide nodes at constrictions, or not\n"
-    "  --mesh-type TYPE      surface_mesh (default) | polyhedron: the mesh type the\n"
-    "                        templates are instantiated on (same output)\n"
-    "outputs:\n"
-    "  --json FILE           nodes, arcs, cycles, feature points, constrictions,\n"
-    "                        per-vertex parts, timings, parameters\n"
-    "  --segmentation FILE   one part id per face (Princeton benchmark .seg)\n"
-    "  --ply FILE            the mesh coloured by part, feature points in red\n"
-    "  --polylines FILE      the skeleton arcs in CGAL's polylines format\n"
-    "  --concavity FILE      concavity curves of every node: CSV, or SVG if FILE ends in .svg\n"
-    "  --progress | --no-progress   progress on stderr (default: on large meshes)\n"
-    "  --quiet               no summary\n"
-    "  --help                this text\n"
-    "\n"
-    "Exit code: 0 on success, 1 on bad input (with a one-line reason), 2 on a bad command line.\n";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", x);
+  return buf;
 }
 
-inline double to_number(const std::string& flag, const std::string& s)
+/// Parses all of `s` as a finite real.
+inline bool parse_finite(const std::string& s, double& x)
 {
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if(s.empty() || *end != '\0') throw Usage_error(flag + " expects a number, got '" + s + "'");
-  return x;
+  const char* b = s.data() + (!s.empty() && s[0] == '+');
+  const char* e = s.data() + s.size();
+  const std::from_chars_result r = std::from_chars(b, e, x);
+  return !s.empty() && r.ptr == e && r.ec == std::errc() && std::isfinite(x);
 }
 
-inline Options parse_options(int argc, char** argv)
+/// A real in the interval from `lo` to `hi`, each end open or closed.
+inline CLI::Validator real_in(double lo, double hi, bool lo_open, bool hi_open)
 {
-  Options o;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() -> const std::string& {
-      if(i + 1 >= args.size()) throw Usage_error(a + " expects a value");
-      return args[++i];
-    };
-    auto one_of = [&](const std::string& v, std::initializer_list<const char*> allowed) {
-      for(const char* x : allowed)
-        if(v == x) return v;
-      std::string list;
-      for(const char* x : allowed) list += std::string(list.empty() ? "" : "|") + x;
-      throw Usage_error(a + " expects " + list + ", got '" + v + "'");
-    };
-    if(a == "--help" || a == "-h") o.help = true;
-    else if(a == "--method") o.method = one_of(next(), {"tierny", "mortara"});
-    else if(a == "--features") o.features = one_of(next(), {"crossed", "tailor"});
-    else if(a == "--distance") o.distance = one_of(next(), {"dijkstra", "heat", "exact", "ring"});
-    else if(a == "--graph") o.graph = one_of(next(), {"contours", "rings"});
-    else if(a == "--radii") {
-      const std::string v = next();
-      o.radii.clear();
+  const std::string range = std::string(lo_open ? "(" : "[") + format_g(lo) + ", " + format_g(hi) + (hi_open ? ")" : "]");
+  return CLI::Validator(
+    [=](std::string& s) {
+      double x;
+      if(parse_finite(s, x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi)) return std::string();
+      return "expects a number in " + range + ", got '" + s + "'";
+    },
+    "in " + range);
+}
+
+/// A comma-separated list of reals, each in (lo, hi].
+inline CLI::Validator real_list_in(double lo, double hi)
+{
+  const std::string range = "(" + format_g(lo) + ", " + format_g(hi) + "]";
+  return CLI::Validator(
+    [=](std::string& s) {
       std::size_t start = 0;
       for(;;) {
-        const std::size_t comma = v.find(',', start);
-        const double r = to_number(a, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if(!(r > 0.)) throw Usage_error("--radii expects positive numbers");
-        o.radii.push_back(r);
-        if(comma == std::string::npos) break;
+        const std::size_t comma = s.find(',', start);
+        const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        double x;
+        if(!parse_finite(item, x) || !(x > lo && x <= hi))
+          return "expects comma-separated numbers in " + range + ", got '" + s + "'";
+        if(comma == std::string::npos) return std::string();
         start = comma + 1;
       }
-    }
-    else if(a == "--threshold") {
-      o.threshold = to_number(a, next()), o.has_threshold = true;
-      if(!std::isfinite(o.threshold)) throw Usage_error("--threshold expects a finite number");
-    }
-    else if(a == "--mesh-type") o.mesh_type = one_of(next(), {"surface_mesh", "polyhedron"});
-    else if(a == "--epsilon") o.epsilon = to_number(a, next());
-    else if(a == "--cutoff") {
-      const double f = to_number(a, next());
-      if(f < 0 || f != double(std::size_t(f))) throw Usage_error("--cutoff expects a non-negative integer");
-      o.cutoff = std::size_t(f);
-    }
-    else if(a == "--no-refine") o.refine = 0;
-    else if(a == "--refine") o.refine = 1;
-    else if(a == "--json") o.json = next();
-    else if(a == "--segmentation") o.segmentation = next();
-    else if(a == "--ply") o.ply = next();
-    else if(a == "--polylines") o.polylines = next();
-    else if(a == "--concavity") o.concavity = next();
-    else if(a == "--quiet") o.quiet = true;
-    else if(a == "--progress") o.progress = 1;
-    else if(a == "--no-progress") o.progress = 0;
-    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
-    else if(o.mesh.empty()) o.mesh = a;
-    else throw Usage_error("more than one mesh given ('" + o.mesh + "', '" + a + "')");
+    },
+    "list in " + range);
+}
+
+/// A decimal integer in [lo, hi] (no sign wrapping, no fraction, no exponent).
+inline CLI::Validator integer_in(unsigned long long lo, unsigned long long hi)
+{
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+    [=](std::string& s) {
+      unsigned long long x = 0;
+      const std::from_chars_result r = std::from_chars(s.data(), s.data() + s.size(), x);
+      if(!s.empty() && r.ptr == s.data() + s.size() && r.ec == std::errc() && x >= lo && x <= hi)
+        return std::string();
+      return "expects an integer in " + range + ", got '" + s + "'";
+    },
+    "in " + range);
+}
+
+/// One of `names`.
+inline CLI::Validator one_of(std::vector<std::string> names)
+{
+  std::string list;
+  for(const std::string& n : names) list += (list.empty() ? "" : "|") + n;
+  return CLI::Validator(
+    [=](std::string& s) {
+      for(const std::string& n : names)
+        if(s == n) return std::string();
+      return "expects " + list + ", got '" + s + "'";
+    },
+    list);
+}
+
+/// A file name to write: not empty, and not an option (`--json --quiet`
+/// would otherwise write a file named "--quiet").
+inline CLI::Validator output_file()
+{
+  return CLI::Validator(
+    [](std::string& s) {
+      if(s.empty()) return std::string("expects a file name, got ''");
+      if(s[0] == '-') return "expects a file name, got '" + s + "' (write ./" + s + " for a file of that name)";
+      return std::string();
+    },
+    "FILE");
+}
+
+// ---- the options ------------------------------------------------------------
+
+inline void add_options(CLI::App& app, Options& o)
+{
+  app.add_option("MESH", o.mesh, "triangle mesh: OFF, OBJ, PLY or STL")->required();
+
+  const std::string method = "Method";
+  app.add_option("--method", o.method,
+                 "tierny: enhanced topological skeleton (crossed, dijkstra, contours, refined) | "
+                 "mortara: affine-invariant skeleton (tailor, ring, rings, not refined)")
+    ->check(one_of({"tierny", "mortara"}))->group(method);
+  app.add_option("--features", o.features, "crossed (crossed extrema) | tailor (high-curvature regions)")
+    ->check(one_of({"crossed", "tailor"}))->group(method);
+  app.add_option("--distance", o.distance, "dijkstra | heat | exact | ring")
+    ->check(one_of({"dijkstra", "heat", "exact", "ring"}))->group(method);
+  app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion)")
+    ->check(one_of({"contours", "rings"}))->group(method);
+  app.add_option("--epsilon", o.epsilon, "crossed extrema: neighbourhood, fraction of the diameter (0.05)")
+    ->check(real_in(0., 1., true, true))->group(method);
+  app.add_option_function<std::string>(
+       "--radii",
+       [&o](const std::string& v) {
+         o.radii.clear();
+         std::size_t start = 0;
+         for(;;) {
+           const std::size_t comma = v.find(',', start);
+           double x = 0.;
+           parse_finite(v.substr(start, comma == std::string::npos ? std::string::npos : comma - start), x);
+           o.radii.push_back(x);
+           if(comma == std::string::npos) break;
+           start = comma + 1;
+         }
+       },
+       "tailor: radii, fractions of the mesh size (0.01,0.02,0.04)")
+    ->check(real_list_in(0., 1.))->type_name("R1,R2,...")->group(method);
+  app.add_option_function<double>(
+       "--threshold", [&o](double t) { o.threshold = t, o.has_threshold = true; },
+       "tailor: angle threshold in radians (0.75 pi = 2.356)")
+    ->check(real_in(0., 3.14159265358979323846, false, false))->group(method);
+  app.add_option("--cutoff", o.cutoff, "low-pass cutoff of the concavity curves (10)")
+    ->check(integer_in(0, 1000000000))->group(method);
+  app.add_flag_callback("--refine", [&o] { o.refine = 1; }, "subdivide nodes at constrictions")->group(method);
+  app.add_flag_callback("--no-refine", [&o] { o.refine = 0; }, "do not subdivide nodes at constrictions")
+    ->group(method);
+  app.add_option("--mesh-type", o.mesh_type,
+                 "surface_mesh (default) | polyhedron: the mesh type the templates are instantiated on (same output)")
+    ->check(one_of({"surface_mesh", "polyhedron"}))->group(method);
+
+  const std::string outputs = "Outputs";
+  app.add_option("--json", o.json, "nodes, arcs, cycles, feature points, constrictions, per-vertex parts, timings")
+    ->check(output_file())->group(outputs);
+  app.add_option("--segmentation", o.segmentation, "one part id per face (Princeton benchmark .seg)")
+    ->check(output_file())->group(outputs);
+  app.add_option("--ply", o.ply, "the mesh coloured by part, feature points in red")
+    ->check(output_file())->group(outputs);
+  app.add_option("--polylines", o.polylines, "the skeleton arcs in CGAL's polylines format")
+    ->check(output_file())->group(outputs);
+  app.add_option("--concavity", o.concavity, "concavity curves of every node: CSV, or SVG if FILE ends in .svg")
+    ->check(output_file())->group(outputs);
+  app.add_flag_callback("--progress", [&o] { o.progress = 1; }, "progress on stderr")->group(outputs);
+  app.add_flag_callback("--no-progress", [&o] { o.progress = 0; },
+                        "no progress (default: progress on meshes above 100k vertices when stderr is a terminal)")
+    ->group(outputs);
+  app.add_flag("--quiet", o.quiet, "no summary")->group(outputs);
+}
+
+inline std::string usage_footer()
+{
+  return "Exit code: 0 on success, 1 on bad input or a failed write (one line on stderr), "
+         "2 on a bad command line.";
+}
+
+inline Options parse_options(int argc, const char* const* argv)
+{
+  Options o;
+  CLI::App app("Computes a topological skeleton of a triangle mesh, prints a summary and writes the files asked for.",
+               "reeb_skeleton");
+  app.footer(usage_footer());
+  app.get_formatter()->column_width(28);
+  add_options(app, o);
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::CallForHelp&) {
+    o.help = true;
+    o.help_text = app.help();
+    return o;
+  } catch(const CLI::ParseError& e) {
+    std::string what = e.what();
+    for(char& c : what)
+      if(c == '\n') c = ' ';
+    throw Usage_error(what);
   }
-  if(!o.help && o.mesh.empty()) throw Usage_error("no mesh given");
+  for(const CLI::Option* opt : app.get_options())
+    if(opt->count() > 0 && !opt->get_lnames().empty()) o.given.insert("--" + opt->get_lnames().front());
+  if(o.was_given("--refine") && o.was_given("--no-refine")) throw Usage_error("--refine and --no-refine exclude each other");
+  if(o.was_given("--progress") && o.was_given("--no-progress"))
+    throw Usage_error("--progress and --no-progress exclude each other");
   return o;
 }
 

@@ -3,10 +3,15 @@
 //
 // reeb_skeleton MESH [options]: runs one method of the package on a mesh,
 // prints a one-screen summary and writes the outputs asked for.
+//
+// Failures are one line on stderr: the command line and the output paths are
+// checked before the mesh is read (exit code 2), bad input and failed writes
+// exit with code 1.  Every output appears complete or not at all.
 
 #include "cli_options.h"
 #include "composition.h"
 #include "mesh_summary.h"
+#include "output_paths.h"
 #include "write_result_json.h"
 
 #include <Reeb_skeleton/IO/read_mesh.h>
@@ -20,10 +25,10 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -45,14 +50,40 @@ double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// True while a progress line on the terminal waits for its end: an error
+// then starts on a line of its own.
+bool progress_line_open = false;
+
 /// Progress on stderr, one line per stage, overwritten in place on a terminal.
 RS::Progress_callback progress_printer()
 {
   const bool tty = isatty(2);
   return [tty](const std::string& stage, double fraction) {
-    if(tty) std::fprintf(stderr, "\r%-20s %3.0f%%%s", stage.c_str(), 100. * fraction, fraction >= 1. ? "\n" : "");
-    else if(fraction >= 1.) std::fprintf(stderr, "%s done\n", stage.c_str());
+    if(tty) {
+      std::fprintf(stderr, "\r%-20s %3.0f%%%s", stage.c_str(), 100. * fraction, fraction >= 1. ? "\n" : "");
+      progress_line_open = fraction < 1.;
+    } else if(fraction >= 1.) {
+      std::fprintf(stderr, "%s done\n", stage.c_str());
+    }
   };
+}
+
+/// `message` on one line (CGAL's assertions span four).
+std::string one_line(std::string message)
+{
+  for(char& c : message)
+    if(c == '\n' || c == '\r') c = ' ';
+  std::string out;
+  for(char c : message)
+    if(!(c == ' ' && (out.empty() || out.back() == ' '))) out += c;
+  while(!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+void print_error(const std::string& message)
+{
+  if(progress_line_open) std::fputc('\n', stderr);
+  std::cerr << "reeb_skeleton: " << one_line(message) << "\n";
 }
 
 /// The composition the options ask for: the method's defaults, overridden
@@ -70,6 +101,25 @@ Composition composition_of(const Options& o)
   return c.resolved();
 }
 
+/// Options given on the command line that the resolved composition does not use.
+std::vector<std::string> ignored_options(const Options& o, const Composition& c)
+{
+  std::vector<std::string> notes;
+  auto note = [&](const char* option, const std::string& why) {
+    if(o.was_given(option)) notes.push_back(std::string(option) + " is ignored: " + why);
+  };
+  if(c.features != "crossed") note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
+  if(c.features != "tailor") {
+    note("--radii", "features " + c.features + " do not use them (tailor does)");
+    note("--threshold", "features " + c.features + " do not use it (tailor does)");
+  }
+  if(!c.refine) {
+    note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
+    note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
+  }
+  return notes;
+}
+
 template <class Mesh>
 int run(const Options& o)
 {
@@ -79,7 +129,8 @@ int run(const Options& o)
   std::vector<std::pair<std::string, double> > timings(1, {"read", seconds_since(start)});
   const Mesh_summary summary = summarize(mesh);
 
-  const bool show_progress = !o.quiet && (o.progress == 1 || (o.progress == -1 && summary.vertices > 100000));
+  const bool show_progress =
+    !o.quiet && (o.progress == 1 || (o.progress == -1 && isatty(2) && summary.vertices > 100000));
   const Composition c = composition_of(o);
   const auto distance_start = std::chrono::steady_clock::now();
   const Any_distance<Mesh> distance = make_distance(c.distance, mesh);
@@ -96,14 +147,13 @@ int run(const Options& o)
     std::map<std::size_t, std::size_t> curve_of_node;
     for(std::size_t i = 0; i < r.concavity_curves.size(); ++i) curve_of_node[r.concavity_curves[i].reeb_node] = i;
     std::vector<std::vector<typename RS::Skeleton_result<Mesh>::vertex_descriptor> > cuts(r.concavity_curves.size());
-    for(const auto& c : r.constrictions) cuts[curve_of_node[c.reeb_node]].push_back(c.vertex);
+    for(const auto& k : r.constrictions) cuts[curve_of_node[k.reeb_node]].push_back(k.vertex);
     RS::IO::write_concavity_curves(o.concavity, r.concavity_curves, cuts);
   }
   timings.emplace_back("write", seconds_since(write_start));
   if(!o.json.empty()) {
-    std::ofstream os(o.json);
-    if(!os) throw RS::Bad_input(RS::Input_problem::unreadable_file, "cannot write " + o.json);
-    write_result_json(os, mesh, summary, c, o, r, timings);
+    const Json doc = result_json<Mesh>(summary, c, o, r, timings);
+    RS::IO::internal::write_file(o.json, [&](std::ostream& os) { write_json_document(os, doc); });
   }
 
   if(!o.quiet) {
@@ -130,6 +180,11 @@ int run(const Options& o)
       total += t.second;
     }
     std::printf(" total %.3f s\n", total);
+    std::fflush(stdout);
+    if(std::ferror(stdout)) {
+      print_error("cannot write the summary to the standard output");
+      return 1;
+    }
   }
   return 0;
 }
@@ -141,21 +196,28 @@ int main(int argc, char** argv)
   Options o;
   try {
     o = parse_options(argc, argv);
+    if(!o.help) check_output_paths(o);
   } catch(const Usage_error& e) {
-    std::cerr << "reeb_skeleton: " << e.what() << " (see --help)\n";
+    print_error(std::string(e.what()) + " (see --help)");
     return 2;
   }
   if(o.help) {
-    std::cout << usage();
+    std::cout << o.help_text;
     return 0;
   }
+  for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
   try {
     return o.mesh_type == "polyhedron" ? run<Polyhedron>(o) : run<Surface_mesh>(o);
   } catch(const RS::Bad_input& e) {
-    std::cerr << "reeb_skeleton: " << o.mesh << ": " << e.what() << "\n";
-    return 1;
+    print_error(o.mesh + ": " + e.what());
+  } catch(const RS::IO::Write_error& e) {
+    print_error(e.what());
+  } catch(const CGAL::Failure_exception& e) {
+    print_error(o.mesh + ": CGAL " + e.library() + " failure: " + e.message() + " (" + e.expression() + ")");
+  } catch(const std::bad_alloc&) {
+    print_error(o.mesh + ": out of memory");
   } catch(const std::exception& e) {
-    std::cerr << "reeb_skeleton: " << o.mesh << ": error: " << e.what() << "\n";
-    return 1;
+    print_error(o.mesh + ": error: " + e.what());
   }
+  return 1;
 }

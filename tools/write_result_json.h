@@ -1,7 +1,9 @@
 // Copyright (c) 2026 Reeb_skeleton developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The JSON output of the `reeb_skeleton` program.
+// The JSON output of the `reeb_skeleton` program, built with nlohmann-json
+// (`nlohmann::ordered_json`: members in the order written, numbers the
+// shortest decimal that reads back to the same double).
 
 #ifndef REEB_SKELETON_TOOLS_WRITE_RESULT_JSON_H
 #define REEB_SKELETON_TOOLS_WRITE_RESULT_JSON_H
@@ -11,121 +13,146 @@
 #include "mesh_summary.h"
 
 #include <Reeb_skeleton/Curvature/Tailor_curvature.h>
-#include <Reeb_skeleton/IO/Json_writer.h>
 #include <Reeb_skeleton/Skeleton.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <boost/range/iterator_range.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace reeb_skeleton_cli {
 
-template <class Point>
-void write_point(Reeb_skeleton::IO::Json_writer& w, const Point& p)
+typedef nlohmann::ordered_json Json;
+
+/// Writes `doc` (an object) with one member per line, and arrays of objects
+/// or arrays with one element per line: readable, and diff-friendly, where
+/// `dump(2)` would put every vertex id of a million-vertex mesh on its own line.
+/// Invalid UTF-8 in strings (file names) becomes U+FFFD.
+inline void write_json_document(std::ostream& os, const Json& doc)
 {
-  w.begin_array(true).value(double(p.x())).value(double(p.y())).value(double(p.z())).end_array();
+  auto compact = [](const Json& v) { return v.dump(-1, ' ', false, Json::error_handler_t::replace); };
+  os << "{\n";
+  std::size_t i = 0;
+  for(auto it = doc.begin(); it != doc.end(); ++it, ++i) {
+    os << "  " << compact(Json(it.key())) << ": ";
+    const Json& v = it.value();
+    const bool rows = v.is_array() && !v.empty() && (v.front().is_object() || v.front().is_array());
+    if(!rows) os << compact(v);
+    else {
+      os << "[\n";
+      for(std::size_t k = 0; k < v.size(); ++k) os << "    " << compact(v[k]) << (k + 1 < v.size() ? ",\n" : "\n");
+      os << "  ]";
+    }
+    os << (i + 1 < doc.size() ? ",\n" : "\n");
+  }
+  os << "}\n";
+}
+
+/// A finite number (JSON has no NaN; a NaN here is a bug upstream, not data).
+inline Json finite(double x, const char* what)
+{
+  if(!std::isfinite(x)) throw std::logic_error(std::string("non-finite ") + what + " in the result");
+  return Json(x);
+}
+
+template <class Point>
+Json point_json(const Point& p)
+{
+  return Json::array({finite(double(p.x()), "coordinate"), finite(double(p.y()), "coordinate"),
+                      finite(double(p.z()), "coordinate")});
 }
 
 /// Everything the program computed, vertex indices in file order.
 template <class Mesh, class Result>
-void write_result_json(std::ostream& os, const Mesh& mesh, const Mesh_summary& summary, const Composition& c,
-                       const Options& o, const Result& r,
-                       const std::vector<std::pair<std::string, double> >& timings)
+Json result_json(const Mesh_summary& summary, const Composition& c, const Options& o, const Result& r,
+                 const std::vector<std::pair<std::string, double> >& timings)
 {
   namespace RS = Reeb_skeleton;
   auto vim = r.vertex_index_map;
   const auto& sk = r.skeleton;
-  RS::IO::Json_writer w(os);
-  w.begin_object();
+  Json doc;
 
-  w.key("input").begin_object();
-  w.member("file", o.mesh).member("vertices", summary.vertices).member("faces", summary.faces);
-  w.member("components", summary.components).member("boundary_loops", summary.boundary_loops);
-  w.member("euler_characteristic", summary.euler_characteristic);
-  w.key("genus");
-  if(summary.genus >= 0) w.value(summary.genus);
-  else w.null();
-  w.end_object();
+  doc["input"] = {{"file", o.mesh},
+                  {"vertices", summary.vertices},
+                  {"faces", summary.faces},
+                  {"components", summary.components},
+                  {"boundary_loops", summary.boundary_loops},
+                  {"euler_characteristic", summary.euler_characteristic},
+                  {"genus", summary.genus}};
 
-  w.key("parameters").begin_object();
-  w.member("method", c.method).member("features", c.features).member("distance", c.distance);
-  w.member("graph", c.graph).member("epsilon", o.epsilon);
-  w.key("radii").begin_array(true);
-  for(double x : (c.radii.empty() ? Reeb_skeleton::Tailor_curvature<Mesh>::default_radii() : c.radii)) w.value(x);
-  w.end_array();
-  w.member("threshold", c.threshold ? *c.threshold : Reeb_skeleton::Tailor_curvature<Mesh>::default_threshold());
-  w.member("cutoff", o.cutoff).member("refine", c.refine == 1);
-  w.end_object();
+  const std::vector<double> radii =
+    c.radii.empty() ? RS::Tailor_curvature<Mesh>::default_radii() : c.radii;
+  doc["parameters"] = {
+    {"method", c.method},
+    {"features", c.features},
+    {"distance", c.distance},
+    {"graph", c.graph},
+    {"epsilon", o.epsilon},
+    {"radii", radii},
+    {"threshold", c.threshold ? *c.threshold : RS::Tailor_curvature<Mesh>::default_threshold()},
+    {"cutoff", o.cutoff},
+    {"refine", c.refine == 1}};
 
-  w.key("feature_points").begin_array(true);
-  for(auto v : r.feature_points) w.value(std::size_t(get(vim, v)));
-  w.end_array();
+  Json features = Json::array();
+  for(auto v : r.feature_points) features.push_back(std::size_t(get(vim, v)));
+  doc["feature_points"] = features;
+  doc["reeb_graph_nodes"] = r.reeb_graph_nodes;
 
-  w.member("reeb_graph_nodes", r.reeb_graph_nodes);
-  w.key("nodes").begin_array();
+  Json nodes = Json::array();
   for(auto n : boost::make_iterator_range(vertices(sk))) {
     const auto& d = sk[n];
-    w.begin_object(true);
-    w.member("id", std::size_t(n)).member("kind", RS::to_string(d.kind)).member("component", d.component);
-    w.key("point");
-    write_point(w, d.point);
-    w.key("value").begin_array(true).value(d.f_min).value(d.f_max).end_array();
-    w.member("vertex_count", d.vertices.size());
-    w.end_object();
+    nodes.push_back({{"id", std::size_t(n)},
+                     {"kind", RS::to_string(d.kind)},
+                     {"component", d.component},
+                     {"point", point_json(d.point)},
+                     {"value", Json::array({finite(d.f_min, "node value"), finite(d.f_max, "node value")})},
+                     {"vertex_count", d.vertices.size()}});
   }
-  w.end_array();
+  doc["nodes"] = nodes;
 
-  w.key("arcs").begin_array();
+  Json arcs = Json::array();
   for(auto e : boost::make_iterator_range(edges(sk))) {
-    w.begin_object(true);
-    w.member("source", std::size_t(source(e, sk))).member("target", std::size_t(target(e, sk)));
-    w.key("polyline").begin_array(true);
-    for(const auto& p : sk[e].polyline) write_point(w, p);
-    w.end_array();
-    w.end_object();
+    Json line = Json::array();
+    for(const auto& p : sk[e].polyline) line.push_back(point_json(p));
+    arcs.push_back({{"source", std::size_t(source(e, sk))}, {"target", std::size_t(target(e, sk))}, {"polyline", line}});
   }
-  w.end_array();
+  doc["arcs"] = arcs;
 
-  const auto cycles = RS::fundamental_cycles(sk);
-  w.key("cycles").begin_object();
-  w.member("count", cycles.size());
-  w.key("basis").begin_array();
-  for(const auto& c : cycles) {
-    w.begin_array(true);
-    for(auto n : c) w.value(std::size_t(n));
-    w.end_array();
+  Json basis = Json::array();
+  for(const auto& cycle : RS::fundamental_cycles(sk)) {
+    Json ids = Json::array();
+    for(auto n : cycle) ids.push_back(std::size_t(n));
+    basis.push_back(ids);
   }
-  w.end_array();
-  w.end_object();
+  doc["cycles"] = {{"count", basis.size()}, {"basis", basis}};
 
-  w.key("constrictions").begin_array();
-  for(const auto& c : r.constrictions) {
-    w.begin_object(true);
-    w.member("reeb_node", c.reeb_node).member("node_before", c.node_before).member("node_after", c.node_after);
-    w.member("vertex", std::size_t(get(vim, c.vertex)));
-    w.key("centroid");
-    write_point(w, c.centroid);
-    w.member("value", c.value).member("concavity", c.concavity);
-    w.key("loop").begin_array(true);
-    for(auto v : c.loop) w.value(std::size_t(get(vim, v)));
-    w.end_array();
-    w.end_object();
+  Json constrictions = Json::array();
+  for(const auto& k : r.constrictions) {
+    Json loop = Json::array();
+    for(auto v : k.loop) loop.push_back(std::size_t(get(vim, v)));
+    constrictions.push_back({{"reeb_node", k.reeb_node},
+                             {"node_before", k.node_before},
+                             {"node_after", k.node_after},
+                             {"vertex", std::size_t(get(vim, k.vertex))},
+                             {"centroid", point_json(k.centroid)},
+                             {"value", finite(k.value, "constriction value")},
+                             {"concavity", finite(k.concavity, "concavity")},
+                             {"loop", loop}});
   }
-  w.end_array();
+  doc["constrictions"] = constrictions;
+  doc["vertex_parts"] = r.vertex_node;
 
-  w.key("vertex_parts").array(r.vertex_node);
-
-  w.key("timings").begin_object();
-  for(const auto& t : timings) w.member(t.first, t.second);
-  w.end_object();
-
-  w.end_object();
-  os << '\n';
-  (void)mesh;
+  Json t = Json::object();
+  for(const auto& s : timings) t[s.first] = s.second;
+  doc["timings"] = t;
+  return doc;
 }
 
 } // namespace reeb_skeleton_cli

@@ -203,6 +203,7 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
       d.kind = m == 1 ? old.kind : ((keeps_end ? i + 1 == m : i == 0) ? old.kind : Node_kind::part);
       d.born_at_seed = old.born_at_seed && i == 0;
       d.entry = i == 0 ? old.entry : g.contours[all[of_node[n][i - 1]].record].centroid;
+      if(old.vertices.empty()) d.f_min = old.f_min, d.f_max = old.f_max; // a hole's ring keeps its value
       for(std::size_t p = cuts[i]; p < cuts[i + 1]; ++p) {
         const index v = old.vertices[p];
         d.vertices.push_back(v);

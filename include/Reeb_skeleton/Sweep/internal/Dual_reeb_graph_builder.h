@@ -72,9 +72,12 @@ struct Graph_node_data
   Vec3 entry = {{0., 0., 0.}}; // centroid of its first contour
   Mesh_arrays::index component = 0;
 
+  /// The mean of its vertices; a node without vertices (the ring left
+  /// around a hole) is placed at its first contour's centroid.
   Vec3 barycentre() const
   {
-    const double n = vertices.empty() ? 1. : double(vertices.size());
+    if(vertices.empty()) return entry;
+    const double n = double(vertices.size());
     return {{sum[0] / n, sum[1] / n, sum[2] / n}};
   }
 };
@@ -131,7 +134,7 @@ public:
     take_pending(v, n, e);
   }
 
-  template <class Engine> void split(index, index c, const std::vector<index>& parts, const Engine& e)
+  template <class Engine> void split(index v, index c, const std::vector<index>& parts, const Engine& e)
   {
     const index o = node_[c];
     end(o, Node_kind::branch);
@@ -139,6 +142,7 @@ public:
       const index n = new_node(g_.nodes[o].component, e.contour_moment(p));
       arc(o, n);
       bind(p, n);
+      if(e.contour_moment(p).count == 0) hole_ring(v, n, e);
     }
   }
 
@@ -171,6 +175,22 @@ private:
     d.component = component;
     if(entry.count > 0) d.entry = {{entry.x / entry.count, entry.y / entry.count, entry.z / entry.count}};
     return index(g_.nodes.size()) - 1;
+  }
+  // A part whose every edge runs into a virtual vertex is the ring left
+  // around a hole once `v`, the last vertex of its loop, is swept: it will
+  // own no vertex and ends a `boundary` node.  Place that node at the hole
+  // (the virtual vertex: the centroid of the loop) at the value where the
+  // ring closed, so that it has a point on the surface's cap and finite values.
+  template <class Engine> void hole_ring(index v, index n, const Engine& e)
+  {
+    const Mesh_arrays& a = e.arrays();
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+      if(a.is_virtual(a.target[*h])) {
+        Graph_node_data& d = g_.nodes[n];
+        d.entry = a.point[a.target[*h]];
+        d.f_min = d.f_max = e.function()[v];
+        return;
+      }
   }
   void bind(index contour, index node)
   {

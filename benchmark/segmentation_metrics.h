@@ -7,8 +7,8 @@
 // consistency errors GCE / LCE.  Each compares a segmentation S1 to a
 // reference S2; both are one integer label per face, by face index.
 
-#ifndef REEB_SKELETON_SEGMENTATION_SEGMENTATION_METRICS_H
-#define REEB_SKELETON_SEGMENTATION_SEGMENTATION_METRICS_H
+#ifndef REEB_SKELETON_BENCHMARK_SEGMENTATION_METRICS_H
+#define REEB_SKELETON_BENCHMARK_SEGMENTATION_METRICS_H
 
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
@@ -522,4 +522,4 @@ Segmentation_metrics segmentation_metrics(const TriangleMesh& tm, const FaceLabe
 
 } // namespace Reeb_skeleton
 
-#endif // REEB_SKELETON_SEGMENTATION_SEGMENTATION_METRICS_H
+#endif // REEB_SKELETON_BENCHMARK_SEGMENTATION_METRICS_H

@@ -8,6 +8,7 @@
 #ifndef REEB_SKELETON_IO_WRITE_CONCAVITY_CURVES_H
 #define REEB_SKELETON_IO_WRITE_CONCAVITY_CURVES_H
 
+#include <Reeb_skeleton/IO/internal/file_utilities.h>
 #include <Reeb_skeleton/IO/internal/format_number.h>
 #include <Reeb_skeleton/Refinement/Constriction.h>
 #include <Reeb_skeleton/exceptions.h>
@@ -90,16 +91,17 @@ void write_concavity_svg(std::ostream& os, const std::vector<Concavity_curve<Ver
   os << "</svg>\n";
 }
 
-/// Writes `path` as CSV, or as SVG when its extension is `.svg`.
+/// Writes `path` as CSV, or as SVG when its extension is `.svg`; throws
+/// `Write_error` if it cannot (no partial file is left).
 template <class VertexDescriptor>
 void write_concavity_curves(const std::string& path, const std::vector<Concavity_curve<VertexDescriptor> >& curves,
                             const std::vector<std::vector<VertexDescriptor> >& constriction_vertices = {})
 {
-  std::ofstream os(path);
-  if(!os) throw Bad_input(Input_problem::unreadable_file, "cannot write " + path);
+  internal::Output_file out(path);
   const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
-  if(svg) write_concavity_svg(os, curves, constriction_vertices);
-  else write_concavity_csv(os, curves, constriction_vertices);
+  if(svg) write_concavity_svg(out.stream(), curves, constriction_vertices);
+  else write_concavity_csv(out.stream(), curves, constriction_vertices);
+  out.commit();
 }
 
 } // namespace IO

@@ -48,13 +48,13 @@ void write_polylines(std::ostream& os, const PolylineRange& polylines)
   }
 }
 
-/// The same, to the file `path`; throws `std::runtime_error` if it cannot be written.
+/// The same, to the file `path`; throws `Write_error` if it cannot be written (no partial file is left).
 template <class PolylineRange>
 void write_polylines(const std::string& path, const PolylineRange& polylines)
 {
-  std::ofstream os = internal::open_output(path);
-  write_polylines(os, polylines);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_polylines(out.stream(), polylines);
+  out.commit();
 }
 
 /// Writes the arcs of a skeleton in edge order, each as its polyline, or as
@@ -83,9 +83,9 @@ void write_skeleton_polylines(std::ostream& os, const Skeleton<TriangleMesh, Poi
 template <class TriangleMesh, class Point>
 void write_skeleton_polylines(const std::string& path, const Skeleton<TriangleMesh, Point>& skeleton)
 {
-  std::ofstream os = internal::open_output(path);
-  write_skeleton_polylines(os, skeleton);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_skeleton_polylines(out.stream(), skeleton);
+  out.commit();
 }
 
 } // namespace IO

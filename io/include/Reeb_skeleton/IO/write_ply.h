@@ -191,7 +191,7 @@ void write_ply_with_face_parts(std::ostream& os, const TriangleMesh& tm, FacePar
     "faces coloured by part (Reeb_skeleton)", np);
 }
 
-/// The same, to the file `path`; throws `std::runtime_error` if it cannot be written.
+/// The same, to the file `path`; throws `Write_error` if it cannot be written (no partial file is left).
 template <class TriangleMesh, class VertexPartMap,
           class VertexRange = std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>,
           class NamedParameters = parameters::Default_named_parameters>
@@ -199,9 +199,9 @@ void write_ply_with_vertex_parts(const std::string& path, const TriangleMesh& tm
                                  const VertexRange& highlighted = VertexRange(), Rgb highlight = Rgb(255, 0, 0),
                                  const NamedParameters& np = parameters::default_values())
 {
-  std::ofstream os = internal::open_output(path);
-  write_ply_with_vertex_parts(os, tm, vertex_parts, highlighted, highlight, np);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_ply_with_vertex_parts(out.stream(), tm, vertex_parts, highlighted, highlight, np);
+  out.commit();
 }
 
 template <class TriangleMesh, class FacePartMap,
@@ -211,9 +211,9 @@ void write_ply_with_face_parts(const std::string& path, const TriangleMesh& tm, 
                                const VertexRange& highlighted = VertexRange(), Rgb highlight = Rgb(255, 0, 0),
                                const NamedParameters& np = parameters::default_values())
 {
-  std::ofstream os = internal::open_output(path);
-  write_ply_with_face_parts(os, tm, face_parts, highlighted, highlight, np);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_ply_with_face_parts(out.stream(), tm, face_parts, highlighted, highlight, np);
+  out.commit();
 }
 
 } // namespace IO

@@ -4,7 +4,7 @@
 // The Princeton benchmark's measures on a flat triangulated square, where
 // segmentations by columns have areas, cuts and distances known by hand.
 
-#include <Reeb_skeleton/Segmentation/segmentation_metrics.h>
+#include "segmentation_metrics.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>

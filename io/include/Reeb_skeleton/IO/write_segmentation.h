@@ -57,21 +57,21 @@ void write_segmentation(std::ostream& os, const TriangleMesh& tm, FacePartMap fa
     internal::write_segment_id(os, get(face_parts, f));
 }
 
-/// Writes `face_parts` to the file `path`; throws `std::runtime_error` if it cannot.
+/// Writes `face_parts` to the file `path`; throws `Write_error` if it cannot (no partial file is left).
 template <class IntegerRange>
 void write_segmentation(const std::string& path, const IntegerRange& face_parts)
 {
-  std::ofstream os = internal::open_output(path);
-  write_segmentation(os, face_parts);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_segmentation(out.stream(), face_parts);
+  out.commit();
 }
 
 template <class TriangleMesh, class FacePartMap>
 void write_segmentation(const std::string& path, const TriangleMesh& tm, FacePartMap face_parts)
 {
-  std::ofstream os = internal::open_output(path);
-  write_segmentation(os, tm, face_parts);
-  internal::close_output(os, path);
+  internal::Output_file out(path);
+  write_segmentation(out.stream(), tm, face_parts);
+  out.commit();
 }
 
 /// Reads a segmentation: one non-negative integer per line (blank lines and

@@ -24,6 +24,8 @@
 #include <system_error>
 #include <vector>
 
+#include <unistd.h>
+
 namespace Reeb_skeleton {
 namespace IO {
 namespace internal {
@@ -135,19 +137,90 @@ inline std::string read_file_bytes(const std::string& path)
   return data;
 }
 
-inline std::ofstream open_output(const std::string& path)
-{
-  std::ofstream os(path, std::ios::binary);
-  if(!os)
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  return os;
-}
+} // namespace internal
 
-inline void close_output(std::ofstream& os, const std::string& path)
+/// A file that could not be written completely (full disk, I/O error, no
+/// permission).  `what()` is one line naming the file and the reason.
+struct Write_error : std::runtime_error
 {
-  os.close();
-  if(!os)
-    throw std::runtime_error("error while writing '" + path + "'");
+  using std::runtime_error::runtime_error;
+};
+
+namespace internal {
+
+/// An output file that appears complete or not at all: a regular file is
+/// written under a temporary name in the same folder and renamed onto `path`
+/// by `commit()` (atomic on POSIX), so a failed write never leaves a partial
+/// file that looks finished.  Paths that are not regular files (`/dev/full`,
+/// `/dev/stdout`, a pipe, a symbolic link) are written in place.  Every
+/// failure, including one at the final flush, throws `Write_error`.
+class Output_file
+{
+public:
+  explicit Output_file(const std::string& path) : path_(path)
+  {
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::symlink_status(path, ec);
+    const bool in_place = !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
+    if(in_place) {
+      target_ = path;
+    } else {
+      static unsigned counter = 0;
+      const std::filesystem::path p(path);
+      target_ = (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()) + "_" +
+                                    std::to_string(counter++)))
+                  .string();
+    }
+    os_.open(target_, std::ios::binary | std::ios::trunc);
+    if(!os_)
+      throw Write_error("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+  Output_file(const Output_file&) = delete;
+  Output_file& operator=(const Output_file&) = delete;
+  ~Output_file()
+  {
+    if(!committed_ && target_ != path_) {
+      os_.close();
+      std::error_code ec;
+      std::filesystem::remove(target_, ec);
+    }
+  }
+
+  std::ostream& stream() { return os_; }
+
+  /// Flushes, checks and closes the stream, then renames the file onto its path.
+  void commit()
+  {
+    errno = 0;
+    os_.flush();
+    const bool flushed = bool(os_);
+    const int flush_errno = errno;
+    os_.close();
+    if(!flushed || !os_)
+      throw Write_error("cannot write '" + path_ + "': " +
+                        (flush_errno ? std::strerror(flush_errno) : errno ? std::strerror(errno) : "write error"));
+    if(target_ != path_) {
+      std::error_code ec;
+      std::filesystem::rename(target_, path_, ec);
+      if(ec)
+        throw Write_error("cannot write '" + path_ + "': " + ec.message());
+    }
+    committed_ = true;
+  }
+
+private:
+  std::string path_, target_;
+  std::ofstream os_;
+  bool committed_ = false;
+};
+
+/// Runs `write(os)` on an `Output_file` for `path` and commits it.
+template <class Write>
+void write_file(const std::string& path, Write write)
+{
+  Output_file out(path);
+  write(out.stream());
+  out.commit();
 }
 
 } // namespace internal
