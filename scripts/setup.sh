@@ -4,7 +4,10 @@
 set -euo pipefail
 
 packages=(cmake make g++ libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
-          libboost-graph-dev libspectra-dev catch2 libtbb-dev ccache)
+          libboost-graph-dev libspectra-dev catch2 libtbb-dev ccache
+          nlohmann-json3-dev libcli11-dev)
+# `scripts/setup.sh --sanitizers` adds what the ASan/UBSan build and the fuzzers need.
+[ "${1:-}" = "--sanitizers" ] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
