@@ -45,3 +45,5 @@ if(BUILD_TESTING)
   target_link_libraries(test_segmentation_metrics PRIVATE Reeb_skeleton::Reeb_skeleton Catch2::Catch2WithMain)
   add_test(NAME test_segmentation_metrics COMMAND test_segmentation_metrics)
 endif()
+# Reading: our reader against CGAL's, and the shapes that once made it quadratic.
+reeb_skeleton_add_benchmark(read_benchmark read_benchmark.cpp)

@@ -21,6 +21,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/Polyhedron_iostream.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -223,6 +224,14 @@ std::vector<std::array<Point, 3> > tet_facets()
   return f;
 }
 
+std::string slurp_prefix(const std::string& path, std::size_t n)
+{
+  std::ifstream is(path, std::ios::binary);
+  std::string s(n, '\0');
+  is.read(&s[0], std::streamsize(n));
+  return s.substr(0, std::size_t(is.gcount()));
+}
+
 bool shared_data_available()
 {
   return fs::is_directory(REEB_SKELETON_SHARED_DIR);
@@ -292,6 +301,8 @@ TEMPLATE_TEST_CASE("read_mesh accepts boundaries and several components", "[io][
     Reeb_skeleton::IO::read_mesh(tmp.write("hole.off", off(tet_vertices, "3 0 2 1\n3 0 1 3\n3 0 3 2\n", 4, 3)), tm);
     CHECK(num_faces(tm) == 3);
     CHECK(!CGAL::is_closed(tm));
+    CHECK(CGAL::is_valid_polygon_mesh(tm));
+    for(auto v : vertices(tm)) CHECK(bool(CGAL::is_border(v, tm)) == bool(get(CGAL::get_initialized_vertex_index_map(tm), v) != 0));
     CHECK(points_in_order(tm) == tet_points);
     Reeb_skeleton::check_input(tm);
   }
@@ -409,7 +420,7 @@ TEMPLATE_TEST_CASE("read_mesh names what is wrong with a file", "[io][read][erro
     // Counts the file cannot hold: refused before any allocation.
     CHECK(problem_of<TestType>(tmp.write("huge_nv.off", "OFF\n100000000 4 0\n0 0 0\n"), &msg) ==
           Input_problem::unreadable_file);
-    CHECK_THAT(msg, Catch::Matchers::Contains("ends after 1 of 100000000 vertices"));
+    CHECK_THAT(msg, Catch::Matchers::Contains("announces 100000000 vertices, more than the"));
     CHECK(problem_of<TestType>(tmp.write("huge_face.off", off(tet_vertices, "100000000 0 1 2\n", 4, 1)), &msg) ==
           Input_problem::unreadable_file);
     CHECK(problem_of<TestType>(tmp.write("neg_face.off", off(tet_vertices, "-1 0 1 2\n", 4, 1))) ==
@@ -653,6 +664,180 @@ TEST_CASE("check_input rejects bad meshes built in memory", "[io][check_input]")
 
 // ---------------------------------------------------------------------------
 // Writers
+
+// ---------------------------------------------------------------------------
+// What follows the faces, binary OFF, byte order marks, header counts
+
+TEMPLATE_TEST_CASE("read_mesh applies one documented rule to what follows an OFF file's faces", "[io][read][off]",
+                   Surface_mesh, Polyhedron)
+{
+  Temp_dir tmp;
+  // One open triangle: 3 vertices, 1 face, 1 boundary loop whatever follows it.
+  const std::string triangle = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  for(const std::string& tail : {std::string(""), std::string("end\n"), std::string("% a comment\n"),
+                                 std::string("\x1a"), std::string("\n\n# done\n"), std::string("END")}) {
+    INFO("tail '" << tail << "'");
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(tmp.write("tri.off", triangle + tail), tm);
+    CHECK(num_vertices(tm) == 3);
+    CHECK(num_faces(tm) == 1);
+    CHECK(!CGAL::is_closed(tm));
+  }
+  // Another face line, or text: rejected with the line.
+  std::string msg;
+  CHECK(problem_of<TestType>(tmp.write("extra.off", triangle + "3 0 2 1\n"), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("content after the 1 faces the header announces: '3 0 2 1'"));
+  CHECK_THAT(msg, Catch::Matchers::Contains("(line 7)"));
+  CHECK(problem_of<TestType>(tmp.write("junk.off", tet_off() + "trailing words\n"), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("(line 11)"));
+  // A face whose line lists fewer vertices than it announces does not eat the next line.
+  CHECK(problem_of<TestType>(tmp.write("short.off", off(tet_vertices, "3 0 2\n3 0 1 3\n", 4, 2)), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("face 0 announces 3 vertices but lists 2 (line 7)"));
+  CHECK(problem_of<TestType>(tmp.write("frac.off", off(tet_vertices, "3 0 2.5 1\n", 4, 1)), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("'2.5' is not a vertex index"));
+}
+
+TEMPLATE_TEST_CASE("read_mesh reads every OFF variant, binary OFF and byte order marks", "[io][read][off]",
+                   Surface_mesh, Polyhedron)
+{
+  Temp_dir tmp;
+  const std::string bom = "\xEF\xBB\xBF";
+  std::vector<std::string> paths;
+  paths.push_back(tmp.write("tet_coff.off", "COFF\n4 4 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 1 1 1 1\n"
+                                            "0 0 1 0 0 0 0\n" + std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_noff.off", "NOFF 4 4 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n0 0 1 0 0 1\n" +
+                                            std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_4off.off", "4OFF\n4 4 0\n0 0 0 2\n2 0 0 2\n0 3 0 3\n0 0 0.5 0.5\n" +
+                                            std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_colours.off", off(tet_vertices, "3 0 2 1 1 0 0\n3 0 1 3 0.5 0.5 0.5 1\n"
+                                                                 "3 0 3 2\n3 1 2 3 # last\n", 4, 4)));
+  paths.push_back(tmp.write("bom.off", bom + tet_off()));
+  paths.push_back(tmp.write("bom.obj", bom + "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"));
+  paths.push_back(tmp.write("bom.ply", bom + "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
+                                             "property double y\nproperty double z\nelement face 4\n"
+                                             "property list uchar uint vertex_indices\nend_header\n" +
+                                             std::string(tet_vertices) + tet_faces));
+  {
+    // Binary OFF as CGAL writes it (big-endian, a colour count after every face).
+    Polyhedron p;
+    Reeb_skeleton::IO::read_mesh(tmp.write("tet.off", tet_off()), p);
+    std::ofstream os((tmp.dir / "binary.off").string(), std::ios::binary);
+    CGAL::IO::set_binary_mode(os);
+    os << p;
+    os.close();
+    REQUIRE(slurp_prefix((tmp.dir / "binary.off").string(), 10) == "OFF BINARY");
+    paths.push_back((tmp.dir / "binary.off").string());
+  }
+  for(const std::string& path : paths) {
+    INFO(path);
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(path, tm);
+    require_tetrahedron_in_file_order(tm);
+  }
+  {
+    std::ostringstream os;
+    os << bom << "solid tet\n";
+    for(const auto& f : tet_facets()) {
+      os << " facet normal 0 0 0\n  outer loop\n";
+      for(const Point& p : f) os << "   vertex " << p << "\n";
+      os << "  endloop\n endfacet\n";
+    }
+    os << "endsolid tet\n";
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(tmp.write("bom.stl", os.str()), tm);
+    CHECK(num_faces(tm) == 4);
+    CHECK(CGAL::is_closed(tm));
+  }
+}
+
+TEMPLATE_TEST_CASE("read_mesh reads every facet of a binary STL whose header count is too small", "[io][read][stl]",
+                   Surface_mesh, Polyhedron)
+{
+  Temp_dir tmp;
+  std::string s = binary_stl(tet_facets());
+  const std::uint32_t two = 2;
+  std::memcpy(&s[80], &two, 4);
+  TestType tm;
+  const Reeb_skeleton::IO::Read_mesh_info info = Reeb_skeleton::IO::read_mesh(tmp.write("short_count.stl", s), tm);
+  CHECK(num_faces(tm) == 4);
+  CHECK(CGAL::is_closed(tm));
+  REQUIRE(info.warnings.size() == 1);
+  CHECK_THAT(info.warnings[0], Catch::Matchers::Contains("announces 2 facets but the file holds 4"));
+  // Bytes that are not whole facets: corrupt.
+  CHECK(problem_of<TestType>(tmp.write("ragged.stl", s + "0123456789")) == Input_problem::unreadable_file);
+}
+
+TEMPLATE_TEST_CASE("read_mesh builds a vertex of high valence in linear time and a valid mesh", "[io][read]",
+                   Surface_mesh, Polyhedron)
+{
+  // A double cone with two tips of valence n, and a fan (disk) around a
+  // border vertex: CGAL's soup-to-mesh conversion was quadratic in n.
+  const std::size_t n = 20000;
+  std::ostringstream os;
+  os << "OFF\n" << n + 2 << " " << 2 * n << " 0\n0 0 1\n0 0 -1\n";
+  for(std::size_t i = 0; i < n; ++i)
+    os << std::cos(6.283185307179586 * double(i) / double(n)) << " " << std::sin(6.283185307179586 * double(i) / double(n))
+       << " 0\n";
+  for(std::size_t i = 0; i < n; ++i) os << "3 0 " << 2 + i << " " << 2 + (i + 1) % n << "\n";
+  for(std::size_t i = 0; i < n; ++i) os << "3 1 " << 2 + (i + 1) % n << " " << 2 + i << "\n";
+  Temp_dir tmp;
+  TestType tm;
+  Reeb_skeleton::IO::read_mesh(tmp.write("cone.off", os.str()), tm);
+  CHECK(num_vertices(tm) == n + 2);
+  CHECK(num_faces(tm) == 2 * n);
+  CHECK(CGAL::is_closed(tm));
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  Reeb_skeleton::check_input(tm);
+  // An open fan: the tip is on the border.
+  std::ostringstream fan;
+  fan << "OFF\n" << n + 1 << " " << n - 1 << " 0\n0 0 0\n";
+  for(std::size_t i = 0; i < n; ++i) fan << std::cos(3. * double(i) / double(n)) << " " << std::sin(3. * double(i) / double(n)) << " 0\n";
+  for(std::size_t i = 0; i + 1 < n; ++i) fan << "3 0 " << 1 + i << " " << 2 + i << "\n";
+  TestType disk;
+  Reeb_skeleton::IO::read_mesh(tmp.write("fan.off", fan.str()), disk);
+  CHECK(CGAL::is_valid_polygon_mesh(disk));
+  std::size_t border_vertices = 0;
+  for(auto v : vertices(disk)) border_vertices += bool(CGAL::is_border(v, disk));
+  CHECK(border_vertices == n + 1);
+  Reeb_skeleton::check_input(disk);
+}
+
+TEST_CASE("writers leave no partial file behind", "[io][write]")
+{
+  Temp_dir tmp;
+  const std::string path = tmp.write("kept.seg", "7\n");
+  // A write that fails half-way keeps the old file and leaves no temporary.
+  CHECK_THROWS_AS(Reeb_skeleton::IO::internal::write_file(path, [](std::ostream& os) {
+                    os << "1\n2\n";
+                    throw std::runtime_error("interrupted");
+                  }),
+                  std::runtime_error);
+  std::ifstream is(path);
+  std::string content((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  CHECK(content == "7\n");
+  std::size_t files = 0;
+  for(auto it = fs::directory_iterator(tmp.dir); it != fs::directory_iterator(); ++it) ++files;
+  CHECK(files == 1);
+  // A complete write replaces it.
+  Reeb_skeleton::IO::write_segmentation(path, std::vector<int>{1, 2});
+  std::ifstream again(path);
+  CHECK(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()) == "1\n2\n");
+  // A full device: the error is reported, once, with the reason.
+  if(fs::exists("/dev/full")) {
+    try {
+      Reeb_skeleton::IO::write_segmentation("/dev/full", std::vector<int>(100000, 1));
+      FAIL("no error writing to /dev/full");
+    } catch(const Reeb_skeleton::IO::Write_error& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains("cannot write '/dev/full'"));
+    }
+  }
+  // A missing folder.
+  CHECK_THROWS_AS(Reeb_skeleton::IO::write_segmentation((tmp.dir / "no" / "x.seg").string(), std::vector<int>{1}),
+                  Reeb_skeleton::IO::Write_error);
+}
 
 TEST_CASE("segmentation files round-trip", "[io][seg]")
 {

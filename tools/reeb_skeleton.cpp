@@ -125,7 +125,8 @@ int run(const Options& o)
 {
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
-  RS::IO::read_mesh(o.mesh, mesh);
+  const RS::IO::Read_mesh_info info = RS::IO::read_mesh(o.mesh, mesh);
+  for(const std::string& w : info.warnings) print_error("warning: " + w);
   std::vector<std::pair<std::string, double> > timings(1, {"read", seconds_since(start)});
   const Mesh_summary summary = summarize(mesh);
 

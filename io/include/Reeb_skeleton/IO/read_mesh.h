@@ -6,10 +6,11 @@
 //
 // The file is read as a polygon soup, checked (see `Input_problem`), its
 // faces are oriented consistently if they are not, and it is converted with
-// `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh`, which adds
-// the vertices in soup order and the faces in soup order: vertex i of the
-// file is the i-th vertex of `vertices(tm)` and face j the j-th of
-// `faces(tm)`, for `Surface_mesh` and for `Polyhedron_3` alike.
+// `internal::build_triangle_mesh` (CGAL's `polygon_soup_to_polygon_mesh` is
+// quadratic in the valence, see build_mesh.h), which adds the vertices in
+// soup order and the faces in soup order: vertex i of the file is the i-th
+// vertex of `vertices(tm)` and face j the j-th of `faces(tm)`, for
+// `Surface_mesh` and for `Polyhedron_3` alike.
 //
 // Valid input: triangles only, finite coordinates, no degenerate face, no
 // isolated vertex, edges with one or two faces, vertices with one fan of
@@ -21,6 +22,7 @@
 
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/parameters.h>
+#include <Reeb_skeleton/IO/internal/build_mesh.h>
 #include <Reeb_skeleton/IO/internal/read_soup.h>
 #include <Reeb_skeleton/IO/internal/validate_soup.h>
 
@@ -28,7 +30,6 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -49,6 +50,7 @@ struct Read_mesh_info
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
   std::size_t reoriented_faces = 0;     ///< faces reversed to agree with their neighbours
+  std::vector<std::string> warnings;    ///< what was read although the file is not quite right, one line each
 };
 
 namespace internal {
@@ -78,7 +80,7 @@ Read_mesh_info read_triangle_soup(const std::string& path, std::vector<Point>& p
 {
   Read_mesh_info info;
   internal::Flat_polygons polygons;
-  internal::read_soup(path, points, polygons, info.format);
+  internal::read_soup(path, points, polygons, info.format, info.warnings);
   triangles = internal::validate_soup(points, polygons, path, info.reoriented_faces);
   info.number_of_vertices = points.size();
   info.number_of_faces = triangles.size();
@@ -110,19 +112,9 @@ Read_mesh_info read_mesh(const std::string& path, TriangleMesh& tm,
   Read_mesh_info info = read_triangle_soup(path, points, triangles);
 
   CGAL::clear(tm);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, tm,
-                                                              CGAL::parameters::default_values(),
-                                                              CGAL::parameters::vertex_point_map(vpm));
+  internal::build_triangle_mesh(points, triangles, tm, vpm);
   internal::initialize_item_ids(tm, 0);
-  // `Euler::add_face` fails silently in release builds; the checks above
-  // should make that impossible, but a half-built mesh must not escape.
-  if(std::size_t(num_faces(tm)) != triangles.size() || std::size_t(num_vertices(tm)) != points.size()) {
-    const std::size_t built = std::size_t(num_faces(tm));
-    CGAL::clear(tm);
-    throw Bad_input(Input_problem::non_manifold_vertex,
-                    path + ": CGAL could build only " + std::to_string(built) + " of " +
-                    std::to_string(triangles.size()) + " faces as a halfedge mesh");
-  }
+  CGAL_postcondition(CGAL::is_valid_polygon_mesh(tm));
   return info;
 }
 

@@ -5,26 +5,23 @@
 // hanging or allocating what the file cannot hold, and with a message that
 // says where the file is broken.
 //
-// OFF, OBJ and STL go through `CGAL::IO::read_OFF/OBJ/STL`; what CGAL 5.5
-// does with malformed files (found by trying) and what is done about it:
-// - OFF: `points.resize(n)` / `polygons.resize(n)` with the header's counts
-//   and `polygon.resize(k)` with a face's count (a negative count in a text
-//   file is cast from double: undefined, in practice huge), so a 30-byte file
-//   can ask for gigabytes.  The containers below refuse sizes the file cannot
-//   hold.  "nan"/"inf" are not numbers to CGAL's parser and "1e999" fails
-//   too: the read fails without a location; a diagnosis pass then finds it.
-//   Fractional indices ("0.5") are truncated silently (the fast path below
-//   catches them in plain OFF files).
+// OFF is read by `read_OFF_soup.h` (text: our parser; binary: CGAL's
+// scanner), PLY by `read_PLY_soup.h`.  OBJ and STL go through
+// `CGAL::IO::read_OBJ/STL`; what CGAL 5.5 does with malformed files (found by
+// trying) and what is done about it:
 // - OBJ: face indices equal to n+1 or 0 pass CGAL's range check (off by one;
 //   they would crash the conversion): ranges are checked again.  `l` lines
 //   make CGAL fail: they are blanked.  Tabs end a face after its first index:
 //   they become spaces.  No vertex or no face makes CGAL return `false`.
 // - STL: an empty file reads as an empty soup; vertices are merged by exact
 //   position through a `std::map`, which NaN breaks (wrong merging, no
-//   error): binary files are scanned for non-finite floats first.
-// - PLY: read by `read_PLY_soup.h` instead (tristrips, unbounded counts).
-// A plain ASCII OFF file takes a faster path first (`parse_ascii_OFF.h`),
-// which also rejects fractional indices.
+//   error): binary files are scanned for non-finite floats first.  A binary
+//   header whose facet count is below the 50-byte records present makes CGAL
+//   drop the extra facets silently: all are read, with a warning.
+// - CGAL's readers are given containers that refuse counts the file cannot
+//   hold (its `resize()` takes counts from the file).
+// Every format: a UTF-8 byte order mark at the start is skipped.  Each file
+// goes through one parser; a failed read leaves the soup empty.
 
 #ifndef REEB_SKELETON_IO_INTERNAL_READ_SOUP_H
 #define REEB_SKELETON_IO_INTERNAL_READ_SOUP_H
@@ -32,10 +29,9 @@
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/IO/internal/read_PLY_soup.h>
 #include <Reeb_skeleton/IO/internal/file_utilities.h>
-#include <Reeb_skeleton/IO/internal/parse_ascii_OFF.h>
+#include <Reeb_skeleton/IO/internal/read_OFF_soup.h>
 
 #include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
 #include <CGAL/IO/STL.h>
 
 #include <algorithm>
@@ -180,82 +176,6 @@ inline bool diagnose_coordinates(const std::vector<std::string>& tokens, std::si
   return false;
 }
 
-// Runs when CGAL's OFF reader failed: finds where an ascii OFF file stops
-// being valid.  CGAL reads one vertex and one face per line, so does this.
-inline Diagnosis diagnose_OFF(const std::string& data)
-{
-  Diagnosis d;
-  Content_lines lines(data);
-  std::string line;
-  std::size_t ln = 0;
-  if(!lines.next(line, ln)) {
-    d.set(Input_problem::unreadable_file, "the file holds only comments and blank lines");
-    return d;
-  }
-  std::vector<std::string> t = split_tokens(line);
-  const std::string keyword = t[0];
-  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) {
-    d.set(Input_problem::unreadable_file, "expected an OFF header, found '" + keyword + "'" + at_line(ln));
-    return d;
-  }
-  // Binary and n-dimensional variants are not diagnosed.
-  if(keyword.find('n') != std::string::npos || (t.size() > 1 && t[1] == "BINARY"))
-    return d;
-  t.erase(t.begin());
-  while(t.size() < 2) {
-    std::vector<std::string> more;
-    if(!lines.next(line, ln)) {
-      d.set(Input_problem::unreadable_file, "the file ends before the vertex and face counts");
-      return d;
-    }
-    more = split_tokens(line);
-    t.insert(t.end(), more.begin(), more.end());
-  }
-  long long nv = -1, nf = -1;
-  if(!parse_integer(t[0], nv) || !parse_integer(t[1], nf) || nv < 0 || nf < 0) {
-    d.set(Input_problem::unreadable_file, "bad vertex and face counts '" + t[0] + " " + t[1] + "'" + at_line(ln));
-    return d;
-  }
-  for(long long i = 0; i < nv; ++i) {
-    if(!lines.next(line, ln)) {
-      d.set(Input_problem::unreadable_file, "the file ends after " + std::to_string(i) + " of " +
-                                            std::to_string(nv) + " vertices");
-      return d;
-    }
-    if(diagnose_coordinates(split_tokens(line), 0, "vertex " + std::to_string(i) + at_line(ln), d))
-      return d;
-  }
-  for(long long f = 0; f < nf; ++f) {
-    if(!lines.next(line, ln)) {
-      d.set(Input_problem::unreadable_file, "the file ends after " + std::to_string(f) + " of " +
-                                            std::to_string(nf) + " faces");
-      return d;
-    }
-    t = split_tokens(line);
-    const std::string where = "face " + std::to_string(f) + at_line(ln);
-    long long k = -1;
-    if(!parse_integer(t[0], k) || k < 0) {
-      d.set(Input_problem::unreadable_file, where + ": '" + t[0] + "' is not a vertex count");
-      return d;
-    }
-    if((long long)(t.size()) < k + 1) {
-      d.set(Input_problem::unreadable_file, where + " announces " + std::to_string(k) + " vertices but lists " +
-                                            std::to_string(t.size() - 1));
-      return d;
-    }
-    for(long long j = 1; j <= k; ++j) {
-      long long v = -1;
-      if(!parse_integer(t[std::size_t(j)], v) || v < 0 || v >= nv) {
-        d.set(Input_problem::unreadable_file, where + " refers to vertex '" + t[std::size_t(j)] +
-                                              "', but the file has " + std::to_string(nv) +
-                                              " vertices (numbered from 0)");
-        return d;
-      }
-    }
-  }
-  return d;
-}
-
 inline bool is_OBJ_statement(const std::string& s)
 {
   static const char* known[] = {
@@ -362,7 +282,8 @@ inline void check_binary_STL_floats(const std::string& data, const std::string& 
 /// failed read finds one (a non-finite coordinate, no face).  Indices are not
 /// range-checked here; `validate_soup` does it.
 template <class Point>
-void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygons& polygons, std::string& format)
+void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygons& polygons, std::string& format,
+               std::vector<std::string>& warnings)
 {
   points.clear();
   polygons.clear();
@@ -371,6 +292,14 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
     throw Bad_input(Input_problem::unreadable_file,
                     path + ": unsupported file extension '" + format + "' (expected .off, .obj, .ply or .stl)");
   std::string data = read_file_bytes(path);
+  if(data.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    data.erase(0, 3);
+    if(data.empty()) throw Bad_input(Input_problem::unreadable_file, path + ": the file holds only a byte order mark");
+  }
+  if(format == "off") {
+    read_OFF_soup(data, path, points, polygons);
+    return;
+  }
 
   if(format == "ply") {
     std::vector<std::vector<std::size_t> > ply_polygons;
@@ -399,6 +328,18 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
                         path + ": the binary STL header announces " + std::to_string(n) +
                         " facets but the file has room for " + std::to_string((data.size() - 84) / 50) +
                         " (truncated file, or not an STL file)");
+      const std::size_t records = (data.size() - 84) / 50;
+      if(records > n) {
+        if((data.size() - 84) % 50 != 0)
+          throw Bad_input(Input_problem::unreadable_file,
+                          path + ": the binary STL header announces " + std::to_string(n) + " facets but the file has " +
+                          std::to_string(data.size() - 84) + " bytes of facets, not a multiple of 50 (corrupt file)");
+        warnings.push_back(path + ": the binary STL header announces " + std::to_string(n) +
+                           " facets but the file holds " + std::to_string(records) + ": all " +
+                           std::to_string(records) + " were read");
+        const std::uint32_t m = std::uint32_t(records);
+        std::memcpy(&data[80], &m, 4);
+      }
     }
     if(!solid || is_binary_STL(data))
       check_binary_STL_floats(data, path);
@@ -418,9 +359,6 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
     }
   }
 
-  if(format == "off" && parse_ascii_OFF(data, path, points, polygons))
-    return;
-
   // No sensible file holds more vertices or faces than half its bytes.
   const std::size_t limit = data.size() / 2 + 1;
   Bounded_vector<Point> pts(limit);
@@ -430,9 +368,7 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
   try {
     Memory_streambuf buf(data.data(), data.size());
     std::istream is(&buf);
-    if(format == "off")
-      ok = CGAL::IO::read_OFF(is, pts, polys, CGAL::parameters::verbose(false));
-    else if(format == "obj")
+    if(format == "obj")
       ok = CGAL::IO::read_OBJ(is, pts, polys, CGAL::parameters::verbose(false));
     else
       ok = CGAL::IO::read_STL(is, pts, polys, CGAL::parameters::verbose(false));
@@ -445,9 +381,7 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
   }
   if(!ok) {
     Diagnosis d;
-    if(format == "off")
-      d = diagnose_OFF(data);
-    else if(format == "obj")
+    if(format == "obj")
       d = diagnose_OBJ(data);
     else if(!is_binary_STL(data))
       d = diagnose_ascii_STL(data);

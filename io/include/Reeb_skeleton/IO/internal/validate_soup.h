@@ -66,6 +66,41 @@ struct Union_find
   }
 };
 
+/// A corner of a soup as the edge it starts: corner c = 3f+k runs from
+/// vertex k of face f to vertex k+1; (lo, hi) is the unordered edge.
+/// 32 bits: see Union_find.
+struct Soup_half_edge
+{
+  std::uint32_t lo, hi, corner;
+};
+
+/// The corners of `tris`, grouped by their unordered edge (lo, then hi, then
+/// corner), in O(n log d): bucketed by the smaller vertex, then sorted within
+/// the buckets, so that a vertex of high valence costs no more than its share.
+inline std::vector<Soup_half_edge> sorted_half_edges(const std::vector<Soup_triangle>& tris, std::size_t nv)
+{
+  std::vector<Soup_half_edge> halves(3 * tris.size());
+  std::vector<std::size_t> start(nv + 1, 0);
+  for(const Soup_triangle& t : tris)
+    for(std::size_t k = 0; k < 3; ++k)
+      ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
+  for(std::size_t v = 0; v < nv; ++v)
+    start[v + 1] += start[v];
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for(std::size_t f = 0; f < tris.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t a = tris[f][k], b = tris[f][(k + 1) % 3];
+      halves[fill[std::min(a, b)]++] =
+        Soup_half_edge{std::uint32_t(std::min(a, b)), std::uint32_t(std::max(a, b)), std::uint32_t(3 * f + k)};
+    }
+  for(std::size_t v = 0; v < nv; ++v)
+    std::sort(halves.begin() + std::ptrdiff_t(start[v]), halves.begin() + std::ptrdiff_t(start[v + 1]),
+              [](const Soup_half_edge& x, const Soup_half_edge& y) {
+                return x.hi != y.hi ? x.hi < y.hi : x.corner < y.corner;
+              });
+  return halves;
+}
+
 /// Checks the soup and returns its triangles, each oriented consistently with
 /// its neighbours.  `reoriented` receives the number of faces whose vertex
 /// order had to be reversed (faces keep their index and first vertex).
@@ -158,29 +193,7 @@ std::vector<Soup_triangle> validate_soup(const std::vector<Point>& points, const
     }
   }
 
-  // Edges: the corners (3f+k) -> (3f+k+1) of every face, grouped by their
-  // unordered pair of vertices: bucketed by the smaller vertex (linear), then
-  // sorted within the small buckets.
-  struct Half { std::uint32_t lo, hi, corner; }; // 32 bits: see Union_find
-  std::vector<Half> halves(3 * nf);
-  {
-    std::vector<std::size_t> start(nv + 1, 0);
-    for(const Soup_triangle& t : tris)
-      for(std::size_t k = 0; k < 3; ++k)
-        ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
-    for(std::size_t v = 0; v < nv; ++v)
-      start[v + 1] += start[v];
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for(std::size_t f = 0; f < nf; ++f)
-      for(std::size_t k = 0; k < 3; ++k) {
-        const std::size_t a = tris[f][k], b = tris[f][(k + 1) % 3];
-        halves[fill[std::min(a, b)]++] =
-          Half{std::uint32_t(std::min(a, b)), std::uint32_t(std::max(a, b)), std::uint32_t(3 * f + k)};
-      }
-    for(std::size_t v = 0; v < nv; ++v)
-      std::sort(halves.begin() + std::ptrdiff_t(start[v]), halves.begin() + std::ptrdiff_t(start[v + 1]),
-                [](const Half& x, const Half& y) { return x.hi != y.hi ? x.hi < y.hi : x.corner < y.corner; });
-  }
+  const std::vector<Soup_half_edge> halves = sorted_half_edges(tris, nv);
 
   {
     std::size_t count = 0;
