@@ -26,6 +26,11 @@ if(TARGET reeb_skeleton)
   target_compile_definitions(test_cli PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(test_cli reeb_skeleton)
+  # The corpus of unusual inputs and option values (issue 9), through the program.
+  reeb_skeleton_add_test(test_corpus test_corpus.cpp)
+  target_compile_definitions(test_corpus PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
+  target_link_libraries(test_corpus PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_corpus reeb_skeleton)
 endif()
 # find_package(Reeb_skeleton) from an install prefix.
 add_test(NAME install_consumer

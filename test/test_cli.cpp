@@ -8,58 +8,17 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <sys/wait.h>
+#include "cli_run.h"
 
-#ifndef REEB_SKELETON_CLI
-#error "REEB_SKELETON_CLI must name the reeb_skeleton executable"
-#endif
+#include <string>
 
 namespace {
 
-struct Run
-{
-  int code;
-  std::string out, err;
-};
-
-std::string temp_dir()
-{
-  static const std::string dir = [] {
-    char pattern[] = "/tmp/reeb_skeleton_cli_XXXXXX";
-    const char* d = mkdtemp(pattern);
-    REQUIRE(d != nullptr);
-    return std::string(d);
-  }();
-  return dir;
-}
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream is(path);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
-
-Run run(const std::string& args)
-{
-  const std::string out = temp_dir() + "/stdout.txt", err = temp_dir() + "/stderr.txt";
-  const std::string cmd = std::string("'") + REEB_SKELETON_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-std::string write_file(const std::string& name, const std::string& content)
-{
-  const std::string path = temp_dir() + "/" + name;
-  std::ofstream(path) << content;
-  return path;
-}
+using namespace Reeb_skeleton::testing;
+typedef Cli_run Run;
+inline Run run(const std::string& args) { return run_cli(args); }
+inline std::string temp_dir() { return cli_temp_dir(); }
+inline std::string write_file(const std::string& name, const std::string& content) { return write_temp_file(name, content); }
 
 // The JSON without its "timings" object (the last member).
 std::string without_timings(const std::string& json)
@@ -67,13 +26,6 @@ std::string without_timings(const std::string& json)
   const std::size_t t = json.find("\"timings\"");
   REQUIRE(t != std::string::npos);
   return json.substr(0, t);
-}
-
-std::size_t count_lines(const std::string& s)
-{
-  std::size_t n = 0;
-  for(char c : s) n += c == '\n';
-  return n;
 }
 
 const std::string cat = std::string(REEB_SKELETON_DATA_DIR) + "/cat.off";

@@ -523,6 +523,24 @@ private:
         g.arc_polylines.push_back({g.node_points[final_of[i]], g.node_points[final_of[i]]});
       }
 
+    // A node that owns no vertex and has no value vertex (a ring set that
+    // reached a hole before sweeping any) takes the values of a neighbour:
+    // every node has a finite range.
+    for(bool changed = true; changed;) {
+      changed = false;
+      for(const auto& arc : g.arcs) {
+        Graph_node_data& x = g.nodes[arc.first];
+        Graph_node_data& y = g.nodes[arc.second];
+        const bool fx = x.f_min <= x.f_max, fy = y.f_min <= y.f_max;
+        if(fx != fy) {
+          Graph_node_data& to = fx ? y : x;
+          const Graph_node_data& from = fx ? x : y;
+          to.f_min = to.f_max = from.f_max;
+          changed = true;
+        }
+      }
+    }
+
     if(record_) {
       for(Contour_record& r : records_) r.node = g.owner[r.vertex];
       g.contours = std::move(records_);
