@@ -19,6 +19,7 @@ endif()
 option(REEB_SKELETON_BUILD_EXAMPLES   "Build the examples"               ON)
 option(REEB_SKELETON_BUILD_TOOLS      "Build the reeb_skeleton program"  ON)
 option(REEB_SKELETON_BUILD_BENCHMARKS "Build the benchmarks"             ON)
+option(REEB_SKELETON_BUILD_FUZZERS    "Build the libFuzzer targets (clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -76,6 +77,9 @@ if(BUILD_TESTING)
 endif()
 if(REEB_SKELETON_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
+endif()
+if(REEB_SKELETON_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- installation: headers + CMake package config -------------------------

@@ -31,6 +31,11 @@ if(TARGET reeb_skeleton)
   target_compile_definitions(test_corpus PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
   target_link_libraries(test_corpus PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(test_corpus reeb_skeleton)
+  # Random surfaces, functions and options through every composition of the program.
+  reeb_skeleton_add_test(test_stress test_stress.cpp)
+  target_compile_definitions(test_stress PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
+  target_link_libraries(test_stress PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_stress reeb_skeleton)
 endif()
 # find_package(Reeb_skeleton) from an install prefix.
 add_test(NAME install_consumer

@@ -13,7 +13,10 @@
 
 #include "cli_run.h"
 
+#include <array>
 #include <cmath>
+#include <map>
+#include <sstream>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -351,4 +354,128 @@ TEST_CASE("corpus: a file name that is not UTF-8 still gives valid JSON", "[corp
 {
   const json j = accepted("bad\xff" "name.off", tet);
   CHECK(j["input"]["file"].get<std::string>().find("\xef\xbf\xbd") != std::string::npos); // U+FFFD
+}
+
+// ---------------------------------------------------------------------------
+// --repair: outputs in the input's numbering
+
+namespace {
+
+struct Off_soup
+{
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::vector<std::size_t> > faces;
+};
+
+Off_soup parse_off(const std::string& text)
+{
+  std::istringstream is(text);
+  std::string header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  is >> header >> nv >> nf >> ne;
+  Off_soup s;
+  s.points.resize(nv);
+  for(auto& p : s.points) is >> p[0] >> p[1] >> p[2];
+  s.faces.resize(nf);
+  for(auto& f : s.faces) {
+    std::size_t k = 0;
+    is >> k;
+    f.resize(k);
+    for(auto& v : f) is >> v;
+  }
+  return s;
+}
+
+std::vector<std::size_t> read_seg(const std::string& path)
+{
+  std::vector<std::size_t> ids;
+  std::istringstream is(slurp(path));
+  for(std::size_t x; is >> x;) ids.push_back(x);
+  return ids;
+}
+
+/// Runs --repair on `mesh` and checks that every output indexes the input:
+/// one part per input vertex (-1 exactly for the vertices in no face), one
+/// per input face (a part of one of its vertices), a PLY with the input's
+/// vertices and faces, feature points that are vertices of faces, and equal
+/// parts for points the repair merged.
+void check_repair_outputs(const std::string& mesh, std::size_t expected_changes)
+{
+  const std::string d = cli_temp_dir();
+  const Cli_run r = run_cli(quoted(mesh) + " --quiet --repair --json " + quoted(d + "/r.json") + " --segmentation " +
+                            quoted(d + "/r.seg") + " --ply " + quoted(d + "/r.ply"));
+  INFO(mesh << ": " << r.err);
+  REQUIRE(r.code == 0);
+  CHECK(count_lines(r.err) == expected_changes);
+  CHECK(r.err.find("repair: ") != std::string::npos);
+  const Off_soup in = parse_off(slurp(mesh));
+  const json j = read_json(d + "/r.json");
+  REQUIRE(j["vertex_parts"].size() == in.points.size());
+  CHECK(j["input"]["vertices"] == in.points.size());
+  CHECK(j["input"]["faces"] == in.faces.size());
+  CHECK(j["repair"]["changes"].size() == expected_changes);
+  std::vector<char> used(in.points.size(), 0);
+  for(const auto& f : in.faces)
+    for(std::size_t v : f) used[v] = 1;
+  for(std::size_t v = 0; v < in.points.size(); ++v) CHECK((j["vertex_parts"][v] == -1) == !used[v]);
+  for(const json& fp : j["feature_points"]) CHECK(used[fp.get<std::size_t>()]);
+  const std::vector<std::size_t> seg = read_seg(d + "/r.seg");
+  REQUIRE(seg.size() == in.faces.size());
+  for(std::size_t f = 0; f < in.faces.size(); ++f) {
+    bool of_a_vertex = false;
+    for(std::size_t v : in.faces[f]) of_a_vertex = of_a_vertex || j["vertex_parts"][v] == seg[f];
+    CHECK(of_a_vertex);
+  }
+  // Points at the same place (merged by the repair) are in the same part.
+  std::map<std::array<double, 3>, long long> part_at;
+  for(std::size_t v = 0; v < in.points.size(); ++v) {
+    if(!used[v]) continue;
+    const long long p = j["vertex_parts"][v];
+    const auto it = part_at.emplace(in.points[v], p).first;
+    CHECK(it->second == p);
+  }
+  const std::string ply = slurp(d + "/r.ply");
+  CHECK(ply.find("element vertex " + std::to_string(in.points.size()) + "\n") != std::string::npos);
+  CHECK(ply.find("element face " + std::to_string(in.faces.size()) + "\n") != std::string::npos);
+}
+
+} // namespace
+
+TEST_CASE("corpus: --repair, and the rejection that says it would fix the file", "[corpus][repair]")
+{
+  // A tetrahedron with an isolated vertex (0), a copy of a point (5 = 1) and
+  // a second tetrahedron touching the first at a vertex (a bow-tie).
+  const std::string soup = "OFF\n9 8 0\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                           "3 1 3 2\n3 5 2 4\n3 1 4 3\n3 2 3 4\n3 1 6 7\n3 1 7 8\n3 1 8 6\n3 6 8 7\n";
+  const std::string mesh = write_temp_file("soup.off", soup);
+  const Cli_run plain = run_cli(quoted(mesh) + " --quiet");
+  CHECK(plain.code == 1);
+  CHECK(count_lines(plain.err) == 1);
+  CHECK(plain.err.find("(--repair would fix it)") != std::string::npos);
+  check_repair_outputs(mesh, 3); // merged, isolated, duplicated
+  // A problem the repair cannot fix is not promised a fix.
+  const Cli_run nan = run_cli(quoted(write_temp_file("nan_soup.off", "OFF\n4 4 0\n0 0 0\n1 0 0\nnan 1 0\n0 0 1\n" + tet_faces)));
+  CHECK(nan.code == 1);
+  CHECK(nan.err.find("--repair") == std::string::npos);
+  // A valid mesh: --repair changes nothing and says nothing.
+  const Cli_run valid = run_cli(quoted(write_temp_file("valid.off", tet)) + " --quiet --repair");
+  CHECK(valid.code == 0);
+  CHECK(valid.err.empty());
+}
+
+TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot", "[corpus][repair][shared]")
+{
+  const std::string dir = std::string(REEB_SKELETON_SHARED_DIR) + "/articulated/";
+  if(slurp(dir + "teapot_newell.off").empty()) {
+    WARN("no shared data at " << REEB_SKELETON_SHARED_DIR << ": skipped");
+    return;
+  }
+  for(const char* name : {"stanford_bunny_original.off", "teapot_newell.off"}) {
+    const Cli_run plain = run_cli(quoted(dir + name) + " --quiet");
+    INFO(name << ": " << plain.err);
+    CHECK(plain.code == 1);
+    CHECK(plain.err.find("(--repair would fix it)") != std::string::npos);
+  }
+  check_repair_outputs(dir + "stanford_bunny_original.off", 1); // 1113 isolated vertices
+  check_repair_outputs(dir + "teapot_newell.off", 2);            // 403 duplicate points, 1 non-manifold vertex
 }

@@ -14,6 +14,7 @@
 #include <Reeb_skeleton/connected_components.h>
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/parameters.h>
+#include <Reeb_skeleton/repair_triangle_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -837,6 +838,137 @@ TEST_CASE("writers leave no partial file behind", "[io][write]")
   // A missing folder.
   CHECK_THROWS_AS(Reeb_skeleton::IO::write_segmentation((tmp.dir / "no" / "x.seg").string(), std::vector<int>{1}),
                   Reeb_skeleton::IO::Write_error);
+}
+
+// ---------------------------------------------------------------------------
+// Repair of triangle soups
+
+namespace {
+
+typedef std::vector<std::vector<std::size_t> > Polygons;
+
+// The maps of a repair agree with the geometry: every vertex sits where its
+// input vertex sits, and every kept face has the corners of its input face
+// (in the same or the reversed cyclic order).
+void check_repair_maps(const std::vector<Point>& in_points, const Polygons& in_polygons,
+                       const std::vector<Point>& points, const Polygons& polygons, const Reeb_skeleton::Soup_repair& r)
+{
+  const std::size_t none = Reeb_skeleton::Soup_repair::none;
+  REQUIRE(r.vertex_of_input.size() == in_points.size());
+  REQUIRE(r.face_of_input.size() == in_polygons.size());
+  REQUIRE(r.input_vertex.size() == points.size());
+  REQUIRE(r.input_face.size() == polygons.size());
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    REQUIRE(r.input_vertex[v] != none);
+    CHECK(points[v] == in_points[r.input_vertex[v]]);
+  }
+  for(std::size_t i = 0; i < in_points.size(); ++i)
+    if(r.vertex_of_input[i] != none) CHECK(points[r.vertex_of_input[i]] == in_points[i]);
+  for(std::size_t f = 0; f < in_polygons.size(); ++f) {
+    if(r.face_of_input[f] == none) continue;
+    const auto& p = polygons[r.face_of_input[f]];
+    const auto& q = in_polygons[f];
+    REQUIRE(p.size() == 3);
+    std::array<Point, 3> a = {points[p[0]], points[p[1]], points[p[2]]}, b = {in_points[q[0]], in_points[q[1]], in_points[q[2]]};
+    bool same = false;
+    for(int rot = 0; rot < 3; ++rot)
+      for(int dir : {1, 2})
+        same = same || (a[0] == b[rot] && a[1] == b[(rot + dir) % 3] && a[2] == b[(rot + 2 * dir) % 3]);
+    CHECK(same);
+    CHECK(r.input_face[r.face_of_input[f]] == f);
+  }
+  for(std::size_t g = 0; g < polygons.size(); ++g) {
+    if(r.input_face[g] == none) continue; // made by the repair
+    CHECK(r.face_of_input[r.input_face[g]] == g);
+  }
+}
+
+struct Repaired
+{
+  std::vector<Point> points;
+  Polygons polygons;
+  Reeb_skeleton::Soup_repair repair;
+};
+
+Repaired repaired(const std::vector<Point>& in_points, const Polygons& in_polygons)
+{
+  Repaired out{in_points, in_polygons, {}};
+  out.repair = Reeb_skeleton::repair_triangle_soup(out.points, out.polygons);
+  check_repair_maps(in_points, in_polygons, out.points, out.polygons, out.repair);
+  Surface_mesh sm;
+  Reeb_skeleton::IO::triangle_soup_to_mesh(out.points, out.polygons, sm);
+  Reeb_skeleton::check_input(sm);
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("repair_triangle_soup fixes what is safely fixable and keeps the maps", "[io][repair]")
+{
+  const std::vector<Point> tp = tet_points;
+  const Polygons tf = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  SECTION("a valid soup is left alone")
+  {
+    const Repaired r = repaired(tp, tf);
+    CHECK(!r.repair.changed());
+    CHECK(r.points == tp);
+    CHECK(r.polygons == tf);
+  }
+  SECTION("isolated vertices")
+  {
+    std::vector<Point> p = {Point(9, 9, 9)};
+    p.insert(p.end(), tp.begin(), tp.end());
+    p.push_back(Point(7, 7, 7));
+    const Polygons f = {{1, 3, 2}, {1, 2, 4}, {1, 4, 3}, {2, 3, 4}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.isolated_vertices == 2);
+    CHECK(r.repair.vertex_of_input[0] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.vertex_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.points.size() == 4);
+    CHECK(r.repair.changes == std::vector<std::string>{"removed 2 isolated vertices"});
+  }
+  SECTION("duplicate points, faces that repeat a vertex, duplicate faces")
+  {
+    // Vertex 4 is a copy of vertex 0; face 4 repeats a vertex once merged; face 5 repeats face 0.
+    std::vector<Point> p = tp;
+    p.push_back(tp[0]);
+    const Polygons f = {{0, 2, 1}, {4, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 4, 1}, {2, 1, 0}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.merged_points == 1);
+    CHECK(r.repair.removed_faces == 2);
+    CHECK(r.repair.vertex_of_input[4] == r.repair.vertex_of_input[0]);
+    CHECK(r.repair.face_of_input[4] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.face_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.polygons.size() == 4);
+  }
+  SECTION("a bow-tie vertex, an edge with three faces, a Moebius strip, reversed faces")
+  {
+    const std::vector<Point> bow = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(-1, 0, 0), Point(-1, -1, 0)};
+    const Repaired b = repaired(bow, {{0, 1, 2}, {0, 3, 4}});
+    CHECK(b.repair.duplicated_vertices == 1);
+    CHECK(b.points.size() == 6);
+    const std::vector<Point> fin = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, -1, 0), Point(0, 0, 1)};
+    const Repaired e = repaired(fin, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+    CHECK(e.repair.duplicated_vertices >= 2);
+    const std::vector<Point> m = {Point(1, 0, 0), Point(0.3, 0.95, 0.2), Point(-0.8, 0.6, -0.2), Point(-0.8, -0.6, 0.2),
+                                  Point(0.3, -0.95, -0.2)};
+    const Repaired mo = repaired(m, {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 0}, {4, 0, 1}});
+    CHECK(mo.repair.duplicated_vertices > 0);
+    const Repaired flipped = repaired(tp, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}});
+    CHECK(flipped.repair.reoriented_faces == 1);
+    CHECK(flipped.repair.duplicated_vertices == 0);
+  }
+  SECTION("a face of zero area with distinct vertices")
+  {
+    // A tetrahedron whose edge (0, 1) is split at its middle 4 on one side
+    // only; the flat face (1, 0, 4) closes the gap.
+    const std::vector<Point> p = {Point(0, 0, 0), Point(2, 0, 0), Point(0, 2, 0), Point(0, 0, 2), Point(1, 0, 0)};
+    const Polygons f = {{0, 2, 4}, {4, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {1, 0, 4}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.removed_faces >= 1);
+    CHECK(r.repair.face_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.face_of_input[0] != Reeb_skeleton::Soup_repair::none); // far from the flat face
+  }
 }
 
 TEST_CASE("segmentation files round-trip", "[io][seg]")

@@ -49,6 +49,7 @@ struct Options
   std::vector<double> radii; // Tailor radii (empty: default)
   bool has_threshold = false;
   double threshold = 0.;
+  bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
   int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
@@ -211,6 +212,10 @@ inline void add_options(CLI::App& app, Options& o)
   app.add_option("--mesh-type", o.mesh_type,
                  "surface_mesh (default) | polyhedron: the mesh type the templates are instantiated on (same output)")
     ->check(one_of({"surface_mesh", "polyhedron"}))->group(method);
+  app.add_flag("--repair", o.repair,
+               "merge duplicate points, remove degenerate faces and isolated vertices, split non-manifold "
+               "vertices, orient; each change on stderr; outputs keep the file's numbering")
+    ->group(method);
 
   const std::string outputs = "Outputs";
   app.add_option("--json", o.json, "nodes, arcs, cycles, feature points, constrictions, per-vertex parts, timings")

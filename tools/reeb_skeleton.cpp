@@ -10,6 +10,7 @@
 
 #include "cli_options.h"
 #include "composition.h"
+#include "input_numbering.h"
 #include "mesh_summary.h"
 #include "output_paths.h"
 #include "write_result_json.h"
@@ -19,6 +20,7 @@
 #include <Reeb_skeleton/IO/write_ply.h>
 #include <Reeb_skeleton/IO/write_polylines.h>
 #include <Reeb_skeleton/IO/write_segmentation.h>
+#include <Reeb_skeleton/repair_triangle_soup.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -86,6 +88,22 @@ void print_error(const std::string& message)
   std::cerr << "reeb_skeleton: " << one_line(message) << "\n";
 }
 
+/// True when `repair_triangle_soup` makes the file `path` a valid mesh.
+bool repair_would_fix(const std::string& path)
+{
+  try {
+    std::vector<Input_numbering::Point> points;
+    std::vector<std::vector<std::size_t> > polygons;
+    RS::IO::read_polygon_soup(path, points, polygons);
+    RS::repair_triangle_soup(points, polygons);
+    Surface_mesh m;
+    RS::IO::triangle_soup_to_mesh(points, polygons, m);
+    return true;
+  } catch(const std::exception&) {
+    return false;
+  }
+}
+
 /// The composition the options ask for: the method's defaults, overridden
 /// by --features, --distance, --graph, --refine / --no-refine.
 Composition composition_of(const Options& o)
@@ -125,8 +143,21 @@ int run(const Options& o)
 {
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
-  const RS::IO::Read_mesh_info info = RS::IO::read_mesh(o.mesh, mesh);
-  for(const std::string& w : info.warnings) print_error("warning: " + w);
+  Input_numbering input;
+  RS::Soup_repair repair;
+  if(o.repair) {
+    const RS::IO::Read_mesh_info info = RS::IO::read_polygon_soup(o.mesh, input.points, input.polygons);
+    for(const std::string& w : info.warnings) print_error("warning: " + w);
+    std::vector<Input_numbering::Point> points = input.points;
+    std::vector<std::vector<std::size_t> > polygons = input.polygons;
+    repair = RS::repair_triangle_soup(points, polygons);
+    for(const std::string& change : repair.changes) print_error("repair: " + change);
+    RS::IO::triangle_soup_to_mesh(points, polygons, mesh, o.mesh + " (repaired)");
+    input.repair = &repair;
+  } else {
+    const RS::IO::Read_mesh_info info = RS::IO::read_mesh(o.mesh, mesh);
+    for(const std::string& w : info.warnings) print_error("warning: " + w);
+  }
   std::vector<std::pair<std::string, double> > timings(1, {"read", seconds_since(start)});
   const Mesh_summary summary = summarize(mesh);
 
@@ -141,8 +172,18 @@ int run(const Options& o)
   timings.insert(timings.end(), r.timings.begin(), r.timings.end());
 
   const auto write_start = std::chrono::steady_clock::now();
-  if(!o.segmentation.empty()) RS::IO::write_segmentation(o.segmentation, r.face_node);
-  if(!o.ply.empty()) RS::IO::write_ply_with_vertex_parts(o.ply, mesh, r.vertex_node_map(), r.feature_points);
+  // Outputs in the input's numbering (see input_numbering.h).
+  if(!o.segmentation.empty()) RS::IO::write_segmentation(o.segmentation, input.input_face_parts(r.face_node, r.vertex_node));
+  if(!o.ply.empty()) {
+    if(o.repair) {
+      std::vector<std::size_t> highlighted;
+      for(auto v : r.feature_points) highlighted.push_back(input.input_vertex(std::size_t(get(r.vertex_index_map, v))));
+      RS::IO::write_ply_soup_with_vertex_parts(o.ply, input.points, input.polygons,
+                                               input.input_vertex_parts(r.vertex_node), highlighted);
+    } else {
+      RS::IO::write_ply_with_vertex_parts(o.ply, mesh, r.vertex_node_map(), r.feature_points);
+    }
+  }
   if(!o.polylines.empty()) RS::IO::write_skeleton_polylines(o.polylines, r.skeleton);
   if(!o.concavity.empty()) {
     std::map<std::size_t, std::size_t> curve_of_node;
@@ -153,7 +194,7 @@ int run(const Options& o)
   }
   timings.emplace_back("write", seconds_since(write_start));
   if(!o.json.empty()) {
-    const Json doc = result_json<Mesh>(summary, c, o, r, timings);
+    const Json doc = result_json<Mesh>(summary, c, o, r, input, timings);
     RS::IO::internal::write_file(o.json, [&](std::ostream& os) { write_json_document(os, doc); });
   }
 
@@ -210,7 +251,12 @@ int main(int argc, char** argv)
   try {
     return o.mesh_type == "polyhedron" ? run<Polyhedron>(o) : run<Surface_mesh>(o);
   } catch(const RS::Bad_input& e) {
-    print_error(o.mesh + ": " + e.what());
+    const RS::Input_problem p = e.problem();
+    const bool repairable = p == RS::Input_problem::isolated_vertex || p == RS::Input_problem::degenerate_face ||
+                            p == RS::Input_problem::non_manifold_vertex || p == RS::Input_problem::non_manifold_edge ||
+                            p == RS::Input_problem::non_orientable;
+    const bool fixable = !o.repair && repairable && repair_would_fix(o.mesh);
+    print_error(o.mesh + ": " + e.what() + (fixable ? " (--repair would fix it)" : ""));
   } catch(const RS::IO::Write_error& e) {
     print_error(e.what());
   } catch(const CGAL::Failure_exception& e) {

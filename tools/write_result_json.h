@@ -10,6 +10,7 @@
 
 #include "cli_options.h"
 #include "composition.h"
+#include "input_numbering.h"
 #include "mesh_summary.h"
 
 #include <Reeb_skeleton/Curvature/Tailor_curvature.h>
@@ -69,23 +70,27 @@ Json point_json(const Point& p)
                       finite(double(p.z()), "coordinate")});
 }
 
-/// Everything the program computed, vertex indices in file order.
+/// Everything the program computed, vertex indices in the input's numbering
+/// (`numbering`: the file's, also after a repair).
 template <class Mesh, class Result>
 Json result_json(const Mesh_summary& summary, const Composition& c, const Options& o, const Result& r,
-                 const std::vector<std::pair<std::string, double> >& timings)
+                 const Input_numbering& numbering, const std::vector<std::pair<std::string, double> >& timings)
 {
   namespace RS = Reeb_skeleton;
   auto vim = r.vertex_index_map;
+  auto input_vertex = [&](auto v) { return numbering.input_vertex(std::size_t(get(vim, v))); };
   const auto& sk = r.skeleton;
   Json doc;
 
   doc["input"] = {{"file", o.mesh},
-                  {"vertices", summary.vertices},
-                  {"faces", summary.faces},
+                  {"vertices", numbering.repair ? numbering.points.size() : summary.vertices},
+                  {"faces", numbering.repair ? numbering.polygons.size() : summary.faces},
                   {"components", summary.components},
                   {"boundary_loops", summary.boundary_loops},
                   {"euler_characteristic", summary.euler_characteristic},
                   {"genus", summary.genus}};
+  if(numbering.repair)
+    doc["repair"] = {{"vertices", summary.vertices}, {"faces", summary.faces}, {"changes", numbering.repair->changes}};
 
   const std::vector<double> radii =
     c.radii.empty() ? RS::Tailor_curvature<Mesh>::default_radii() : c.radii;
@@ -101,7 +106,7 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"refine", c.refine == 1}};
 
   Json features = Json::array();
-  for(auto v : r.feature_points) features.push_back(std::size_t(get(vim, v)));
+  for(auto v : r.feature_points) features.push_back(input_vertex(v));
   doc["feature_points"] = features;
   doc["reeb_graph_nodes"] = r.reeb_graph_nodes;
 
@@ -136,18 +141,26 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
   Json constrictions = Json::array();
   for(const auto& k : r.constrictions) {
     Json loop = Json::array();
-    for(auto v : k.loop) loop.push_back(std::size_t(get(vim, v)));
+    for(auto v : k.loop) loop.push_back(input_vertex(v));
     constrictions.push_back({{"reeb_node", k.reeb_node},
                              {"node_before", k.node_before},
                              {"node_after", k.node_after},
-                             {"vertex", std::size_t(get(vim, k.vertex))},
+                             {"vertex", input_vertex(k.vertex)},
                              {"centroid", point_json(k.centroid)},
                              {"value", finite(k.value, "constriction value")},
                              {"concavity", finite(k.concavity, "concavity")},
                              {"loop", loop}});
   }
   doc["constrictions"] = constrictions;
-  doc["vertex_parts"] = r.vertex_node;
+  if(numbering.repair) {
+    // -1: a vertex the repair removed (isolated), which belongs to no part.
+    Json parts = Json::array();
+    for(std::size_t p : numbering.input_vertex_parts(r.vertex_node))
+      parts.push_back(p == RS::Soup_repair::none ? -1 : (long long)(p));
+    doc["vertex_parts"] = parts;
+  } else {
+    doc["vertex_parts"] = r.vertex_node;
+  }
 
   Json t = Json::object();
   for(const auto& s : timings) t[s.first] = s.second;

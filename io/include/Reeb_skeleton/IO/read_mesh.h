@@ -70,6 +70,31 @@ void initialize_item_ids(TriangleMesh&, long)
 
 } // namespace internal
 
+/// Reads the polygon soup of `path` as it is: `points` and `polygons` in
+/// file order, only checked to be parsable, finite where the format says so,
+/// and with indices in range (for `repair_triangle_soup()`).  Throws `Bad_input`.
+template <class Point>
+Read_mesh_info read_polygon_soup(const std::string& path, std::vector<Point>& points,
+                                 std::vector<std::vector<std::size_t> >& polygons)
+{
+  Read_mesh_info info;
+  internal::Flat_polygons flat;
+  internal::read_soup(path, points, flat, info.format, info.warnings);
+  polygons.clear();
+  polygons.reserve(flat.size());
+  for(std::size_t f = 0; f < flat.size(); ++f) {
+    polygons.emplace_back(flat[f].begin(), flat[f].end());
+    for(std::size_t v : polygons.back())
+      if(v >= points.size())
+        throw Bad_input(Input_problem::unreadable_file,
+                        path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                        ", but the file has " + std::to_string(points.size()) + " vertices (numbered from 0)");
+  }
+  info.number_of_vertices = points.size();
+  info.number_of_faces = polygons.size();
+  return info;
+}
+
 /// Reads and checks the triangle soup of `path`: `points` in file order,
 /// `triangles` in file order, each oriented consistently with its
 /// neighbours.  Throws `Bad_input` on any problem, naming it and the first
@@ -85,6 +110,38 @@ Read_mesh_info read_triangle_soup(const std::string& path, std::vector<Point>& p
   info.number_of_vertices = points.size();
   info.number_of_faces = triangles.size();
   return info;
+}
+
+namespace internal {
+
+template <class TriangleMesh, class Point, class VertexPointMap>
+void checked_triangles_to_mesh(const std::vector<Point>& points, const std::vector<Soup_triangle>& triangles,
+                               TriangleMesh& tm, VertexPointMap vpm)
+{
+  CGAL::clear(tm);
+  build_triangle_mesh(points, triangles, tm, vpm);
+  initialize_item_ids(tm, 0);
+  CGAL_postcondition(CGAL::is_valid_polygon_mesh(tm));
+}
+
+} // namespace internal
+
+/// Checks the polygon soup (`points`, `polygons`) as `read_mesh()` checks a
+/// file (`name` labels the messages), orients it and builds `tm` (cleared
+/// first) with its vertices and faces in soup order.  Throws `Bad_input`.
+template <class Point, class PolygonRange, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+std::size_t triangle_soup_to_mesh(const std::vector<Point>& points, const PolygonRange& polygons, TriangleMesh& tm,
+                                  const std::string& name = "soup",
+                                  const NamedParameters& np = parameters::default_values())
+{
+  std::size_t reoriented = 0;
+  const std::vector<internal::Soup_triangle> triangles = internal::validate_soup(points, polygons, name, reoriented);
+  internal::checked_triangles_to_mesh(
+    points, triangles, tm,
+    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                       get_property_map(CGAL::vertex_point, tm)));
+  return reoriented;
 }
 
 /// Reads the triangle mesh of `path` (OFF, OBJ, PLY ascii or binary, STL
@@ -110,11 +167,7 @@ Read_mesh_info read_mesh(const std::string& path, TriangleMesh& tm,
   std::vector<Point> points;
   std::vector<std::array<std::size_t, 3> > triangles;
   Read_mesh_info info = read_triangle_soup(path, points, triangles);
-
-  CGAL::clear(tm);
-  internal::build_triangle_mesh(points, triangles, tm, vpm);
-  internal::initialize_item_ids(tm, 0);
-  CGAL_postcondition(CGAL::is_valid_polygon_mesh(tm));
+  internal::checked_triangles_to_mesh(points, triangles, tm, vpm);
   return info;
 }
 

@@ -72,7 +72,45 @@ inline Rgb part_color(std::size_t id)
 
 namespace internal {
 
-// The shared body: `vertex_color(v)` and, when `face_colors`, `face_color(f)`.
+// The shared body, on indices: `point(i)` and `vertex_color(i)` for the
+// vertices 0 .. nv-1, `face(f, ids)` and (when `face_colors`) `face_color(f)`
+// for the faces 0 .. nf-1.
+template <class PointOf, class VertexColor, class FaceOf, class FaceColor>
+void write_colored_ply_rows(std::ostream& os, std::size_t nv, std::size_t nf, PointOf point, VertexColor vertex_color,
+                            FaceOf face, bool face_colors, FaceColor face_color, const std::string& comment)
+{
+  os << "ply\nformat ascii 1.0\n";
+  if(!comment.empty())
+    os << "comment " << comment << "\n";
+  os << "element vertex " << nv << "\n"
+     << "property double x\nproperty double y\nproperty double z\n"
+     << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+     << "element face " << nf << "\n"
+     << "property list uchar int vertex_indices\n";
+  if(face_colors)
+    os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  os << "end_header\n";
+  for(std::size_t i = 0; i < nv; ++i) {
+    const auto& p = point(i);
+    const Rgb c = vertex_color(i);
+    os << format_double(CGAL::to_double(p.x())) << ' ' << format_double(CGAL::to_double(p.y())) << ' '
+       << format_double(CGAL::to_double(p.z())) << ' ' << int(c.r) << ' ' << int(c.g) << ' ' << int(c.b) << '\n';
+  }
+  std::vector<std::size_t> ids;
+  for(std::size_t f = 0; f < nf; ++f) {
+    face(f, ids);
+    os << ids.size();
+    for(std::size_t i : ids)
+      os << ' ' << i;
+    if(face_colors) {
+      const Rgb c = face_color(f);
+      os << ' ' << int(c.r) << ' ' << int(c.g) << ' ' << int(c.b);
+    }
+    os << '\n';
+  }
+}
+
+// On a mesh: `vertex_color(v)` and, when `face_colors`, `face_color(f)`.
 template <class TriangleMesh, class VertexColor, class FaceColor, class NamedParameters>
 void write_colored_ply(std::ostream& os, const TriangleMesh& tm, VertexColor vertex_color, bool face_colors,
                        FaceColor face_color, const std::string& comment, const NamedParameters& np)
@@ -96,37 +134,16 @@ void write_colored_ply(std::ostream& os, const TriangleMesh& tm, VertexColor ver
                       std::to_string(by_index.size()) + " (a Surface_mesh with removed elements needs collect_garbage())");
     by_index[i] = v;
   }
-
-  os << "ply\nformat ascii 1.0\n";
-  if(!comment.empty())
-    os << "comment " << comment << "\n";
-  os << "element vertex " << by_index.size() << "\n"
-     << "property double x\nproperty double y\nproperty double z\n"
-     << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-     << "element face " << num_faces(tm) << "\n"
-     << "property list uchar int vertex_indices\n";
-  if(face_colors)
-    os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  os << "end_header\n";
-  for(vertex_descriptor v : by_index) {
-    const auto& p = get(vpm, v);
-    const Rgb c = vertex_color(v);
-    os << format_double(CGAL::to_double(p.x())) << ' ' << format_double(CGAL::to_double(p.y())) << ' '
-       << format_double(CGAL::to_double(p.z())) << ' ' << int(c.r) << ' ' << int(c.g) << ' ' << int(c.b) << '\n';
-  }
-  for(face_descriptor f : faces(tm)) {
-    std::vector<std::size_t> ids;
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      ids.push_back(std::size_t(get(vim, target(h, tm))));
-    os << ids.size();
-    for(std::size_t i : ids)
-      os << ' ' << i;
-    if(face_colors) {
-      const Rgb c = face_color(f);
-      os << ' ' << int(c.r) << ' ' << int(c.g) << ' ' << int(c.b);
-    }
-    os << '\n';
-  }
+  std::vector<face_descriptor> face_list(faces(tm).begin(), faces(tm).end());
+  write_colored_ply_rows(
+    os, by_index.size(), face_list.size(), [&](std::size_t i) { return get(vpm, by_index[i]); },
+    [&](std::size_t i) { return vertex_color(by_index[i]); },
+    [&](std::size_t f, std::vector<std::size_t>& ids) {
+      ids.clear();
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(face_list[f], tm), tm))
+        ids.push_back(std::size_t(get(vim, target(h, tm))));
+    },
+    face_colors, [&](std::size_t f) { return face_color(face_list[f]); }, comment);
 }
 
 template <class TriangleMesh, class VertexRange, class NamedParameters>
@@ -189,6 +206,36 @@ void write_ply_with_face_parts(std::ostream& os, const TriangleMesh& tm, FacePar
     [&](vertex_descriptor v) { return flag[std::size_t(get(vim, v))] ? highlight : Rgb(255, 255, 255); },
     true, [&](face_descriptor f) { return part_color(std::size_t(get(face_parts, f))); },
     "faces coloured by part (Reeb_skeleton)", np);
+}
+
+/// Writes the polygon soup (`points`, `polygons`) as ASCII PLY with vertex i
+/// coloured by `part_color(vertex_parts[i])` (`std::size_t(-1)`: no part,
+/// grey) and the vertices of `highlighted` (indices) coloured `highlight`:
+/// for results in the numbering of an input file that is not a valid mesh
+/// (see `repair_triangle_soup`).
+template <class Point, class PolygonRange>
+void write_ply_soup_with_vertex_parts(std::ostream& os, const std::vector<Point>& points, const PolygonRange& polygons,
+                                      const std::vector<std::size_t>& vertex_parts,
+                                      const std::vector<std::size_t>& highlighted = {}, Rgb highlight = Rgb(255, 0, 0))
+{
+  std::vector<char> flag(points.size(), 0);
+  for(std::size_t v : highlighted)
+    if(v < flag.size()) flag[v] = 1;
+  internal::write_colored_ply_rows(
+    os, points.size(), std::size_t(polygons.size()), [&](std::size_t i) -> const Point& { return points[i]; },
+    [&](std::size_t i) { return flag[i] ? highlight : part_color(i < vertex_parts.size() ? vertex_parts[i] : std::size_t(-1)); },
+    [&](std::size_t f, std::vector<std::size_t>& ids) { ids.assign(polygons[f].begin(), polygons[f].end()); }, false,
+    [](std::size_t) { return Rgb(); }, "vertices coloured by part (Reeb_skeleton)");
+}
+
+template <class Point, class PolygonRange>
+void write_ply_soup_with_vertex_parts(const std::string& path, const std::vector<Point>& points,
+                                      const PolygonRange& polygons, const std::vector<std::size_t>& vertex_parts,
+                                      const std::vector<std::size_t>& highlighted = {}, Rgb highlight = Rgb(255, 0, 0))
+{
+  internal::Output_file out(path);
+  write_ply_soup_with_vertex_parts(out.stream(), points, polygons, vertex_parts, highlighted, highlight);
+  out.commit();
 }
 
 /// The same, to the file `path`; throws `Write_error` if it cannot be written (no partial file is left).

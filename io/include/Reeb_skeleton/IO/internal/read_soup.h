@@ -282,6 +282,10 @@ inline void check_binary_STL_floats(const std::string& data, const std::string& 
 /// failed read finds one (a non-finite coordinate, no face).  Indices are not
 /// range-checked here; `validate_soup` does it.
 template <class Point>
+void parse_soup(std::string data, const std::string& format, const std::string& path, std::vector<Point>& points,
+                Flat_polygons& polygons, std::vector<std::string>& warnings);
+
+template <class Point>
 void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygons& polygons, std::string& format,
                std::vector<std::string>& warnings)
 {
@@ -291,7 +295,19 @@ void read_soup(const std::string& path, std::vector<Point>& points, Flat_polygon
   if(format != "off" && format != "obj" && format != "ply" && format != "stl")
     throw Bad_input(Input_problem::unreadable_file,
                     path + ": unsupported file extension '" + format + "' (expected .off, .obj, .ply or .stl)");
-  std::string data = read_file_bytes(path);
+  parse_soup(read_file_bytes(path), format, path, points, polygons, warnings);
+}
+
+/// The same on the bytes of a file already in memory (`path` labels the
+/// messages; `format` is "off", "obj", "ply" or "stl"): the entry point of
+/// the fuzz targets.
+template <class Point>
+void parse_soup(std::string data, const std::string& format, const std::string& path, std::vector<Point>& points,
+                Flat_polygons& polygons, std::vector<std::string>& warnings)
+{
+  points.clear();
+  polygons.clear();
+  if(data.empty()) throw Bad_input(Input_problem::unreadable_file, path + ": the file is empty (0 bytes)");
   if(data.compare(0, 3, "\xEF\xBB\xBF") == 0) {
     data.erase(0, 3);
     if(data.empty()) throw Bad_input(Input_problem::unreadable_file, path + ": the file holds only a byte order mark");
