@@ -44,9 +44,12 @@ struct Region_node
   Vec3 entry = {{0., 0., 0.}};   ///< centroid of its first contour (where the arc from its parent ends)
   Index component = 0;           ///< connected component of the mesh
 
+  /// The mean of its vertices; a node without vertices (the ring left
+  /// around a hole) is placed at its first contour's centroid.
   Vec3 barycentre() const
   {
-    const double n = vertices.empty() ? 1. : double(vertices.size());
+    if(vertices.empty()) return entry;
+    const double n = double(vertices.size());
     return {{sum[0] / n, sum[1] / n, sum[2] / n}};
   }
 };
