@@ -96,3 +96,16 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Reeb_skeletonConfig
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Reeb_skeletonConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Reeb_skeletonConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Reeb_skeleton)
+
+# ---- the manual: `cmake --build build --target doc` (Doxygen) --------------
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${DOXYGEN_OUTPUT_DIR}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    COMMAND ${CMAKE_COMMAND} -DLOG=${DOXYGEN_OUTPUT_DIR}/warnings.log -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_doxygen_log.cmake
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Doxygen manual in ${DOXYGEN_OUTPUT_DIR}/html (warnings are errors)")
+endif()

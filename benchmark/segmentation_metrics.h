@@ -320,6 +320,7 @@ inline double directed_cut_discrepancy(const Mesh_data& m, const std::vector<std
   }
   std::vector<double> d;
   edge_dijkstra(m.arrays, sources, d);
+  for(double& x : d) x /= m.arrays.scale; // the arrays are normalised (Mesh_arrays::scale)
   double sum = 0., weight = 0.;
   for(std::size_t e : from) {
     const auto& edge = m.interior_edges[e];

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(cmake make g++ libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
           libboost-graph-dev libspectra-dev catch2 libtbb-dev ccache
-          nlohmann-json3-dev libcli11-dev)
+          nlohmann-json3-dev libcli11-dev doxygen)
 # `scripts/setup.sh --sanitizers` adds what the ASan/UBSan build and the fuzzers need.
 [ "${1:-}" = "--sanitizers" ] && packages+=(clang libclang-rt-14-dev)
 missing=()

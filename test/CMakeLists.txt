@@ -9,11 +9,29 @@ function(reeb_skeleton_add_test name)
   target_compile_definitions(${name} PRIVATE
     REEB_SKELETON_DATA_DIR="${REEB_SKELETON_DATA_DIR}"
     REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
+  # Test cases tagged [shared] read ../shared/data: they run as their own
+  # CTest entry, skipped when the collection is absent (run_shared.sh).
+  set(uses_shared FALSE)
+  foreach(source ${ARGN})
+    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${source} text)
+    string(FIND "${text}" "[shared]" at)
+    if(NOT at EQUAL -1)
+      set(uses_shared TRUE)
+    endif()
+  endforeach()
+  if(uses_shared)
+    add_test(NAME ${name} COMMAND ${name} "~[shared]")
+    add_test(NAME ${name}_shared COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/run_shared.sh
+                                         ${REEB_SKELETON_SHARED_DIR} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_shared PROPERTIES SKIP_RETURN_CODE 77)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
 endfunction()
 
 # One line per translation unit.
 reeb_skeleton_add_test(test_sweep test_sweep.cpp)
+reeb_skeleton_add_test(test_filters test_filters.cpp)
 reeb_skeleton_add_test(test_io test_io.cpp)
 reeb_skeleton_add_test(test_procedural_shapes test_procedural_shapes.cpp)
 reeb_skeleton_add_test(test_distances test_distances.cpp)
@@ -52,3 +70,8 @@ add_test(NAME compile_fail_ignored
          COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DTARGET=compile_fail_ignored
                  "-DEXPECTED=epsilon_t is ignored when feature_point_policy_t;tailor_radii_t is ignored when feature_point_policy_t;distance_policy_t is ignored when vertex_function_map_t;cutoff_frequency_t is ignored when refinement_policy_t"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
+# The Doxygen manual builds without a warning.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  add_test(NAME doxygen_manual COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc)
+endif()

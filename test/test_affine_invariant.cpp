@@ -6,6 +6,7 @@
 // its invariance under affine maps and vertex renumbering, every combination
 // of feature points x distance x graph builder, the parameters, the part map.
 
+#include "shared_data.h"
 #include "../tools/composition.h"
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
@@ -42,11 +43,6 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
 typedef Mesh::Vertex_index Vertex;
 using T::operator*; // matrix products (std::array: no ADL)
-
-bool shared_data_present()
-{
-  return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good();
-}
 
 Mesh mesh_of(const T::Soup& s) { return T::soup_to_mesh<Mesh>(s); }
 
@@ -182,10 +178,7 @@ TEST_CASE("cycles of the ring expansion graph equal the genus", "[affine][topolo
 
 TEST_CASE("cycles of the ring expansion graph equal the genus on real meshes", "[affine][topology][shared]")
 {
-  if(!shared_data_present()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   const std::string d = REEB_SKELETON_SHARED_DIR;
   const std::vector<std::pair<std::string, std::size_t> > meshes = {
     {"/articulated/cup_handle.off", 2}, {"/articulated/kitten.off", 1}, {"/topology/torus.off", 1},

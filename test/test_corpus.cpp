@@ -8,6 +8,7 @@
 // stderr naming the problem.  Meshes are written here as text, so this TU
 // needs no CGAL header.
 
+#include "shared_data.h"
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -466,10 +467,7 @@ TEST_CASE("corpus: --repair, and the rejection that says it would fix the file",
 TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot", "[corpus][repair][shared]")
 {
   const std::string dir = std::string(REEB_SKELETON_SHARED_DIR) + "/articulated/";
-  if(slurp(dir + "teapot_newell.off").empty()) {
-    WARN("no shared data at " << REEB_SKELETON_SHARED_DIR << ": skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   for(const char* name : {"stanford_bunny_original.off", "teapot_newell.off"}) {
     const Cli_run plain = run_cli(quoted(dir + name) + " --quiet");
     INFO(name << ": " << plain.err);

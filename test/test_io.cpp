@@ -4,6 +4,7 @@
 // Reading meshes (good and bad files, both mesh types), the in-memory input
 // check, connected components, and the writers (.seg, PLY, polylines).
 
+#include "shared_data.h"
 #include <catch2/catch.hpp>
 
 #include <Reeb_skeleton/IO/read_mesh.h>
@@ -231,11 +232,6 @@ std::string slurp_prefix(const std::string& path, std::size_t n)
   std::string s(n, '\0');
   is.read(&s[0], std::streamsize(n));
   return s.substr(0, std::size_t(is.gcount()));
-}
-
-bool shared_data_available()
-{
-  return fs::is_directory(REEB_SKELETON_SHARED_DIR);
 }
 
 std::string shared(const std::string& relative) { return std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative; }
@@ -1080,10 +1076,7 @@ TEST_CASE("write_polylines writes CGAL's polyline format", "[io][polylines]")
 
 TEMPLATE_TEST_CASE("read_mesh on files of the shared collection", "[io][shared]", Surface_mesh, Polyhedron)
 {
-  if(!shared_data_available()) {
-    WARN("no shared data at " << REEB_SKELETON_SHARED_DIR << ": skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   {
     std::string msg;
     CHECK(problem_of<TestType>(shared("articulated/teapot_newell.off"), &msg) == Input_problem::non_manifold_vertex);
@@ -1119,10 +1112,7 @@ TEMPLATE_TEST_CASE("read_mesh on files of the shared collection", "[io][shared]"
 
 TEST_CASE("read_mesh reads the binary PLY with triangle strips of the collection", "[io][shared]")
 {
-  if(!shared_data_available()) {
-    WARN("no shared data at " << REEB_SKELETON_SHARED_DIR << ": skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   Surface_mesh sm;
   Reeb_skeleton::IO::read_mesh(shared("large/igea.ply"), sm);
   CHECK(num_vertices(sm) == 134345);

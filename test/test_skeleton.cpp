@@ -4,6 +4,7 @@
 // The main method end to end: topology (cycles = genus), known answers,
 // invariance, agreement between mesh types and distance policies, bad input.
 
+#include "shared_data.h"
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
 
@@ -11,6 +12,7 @@
 #include <Reeb_skeleton/Distance/Heat_method_distance.h>
 #include <Reeb_skeleton/Distance/Ring_distance.h>
 #include <Reeb_skeleton/IO/read_mesh.h>
+#include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 #include <Reeb_skeleton/internal/run_in_threads.h>
 #include <Reeb_skeleton/skeleton_topology.h>
@@ -35,11 +37,6 @@ namespace T = Reeb_skeleton::testing;
 typedef T::Kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
-
-bool shared_data_present()
-{
-  return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good();
-}
 
 /// What the tests compare: counts and feature points by vertex index.
 struct Summary
@@ -113,10 +110,7 @@ TEST_CASE("cycles of the skeleton equal the genus on procedural shapes", "[skele
 
 TEST_CASE("cycles of the skeleton equal the genus on real meshes", "[skeleton][topology][shared]")
 {
-  if(!shared_data_present()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   const std::string d = REEB_SKELETON_SHARED_DIR;
   const std::vector<std::pair<std::string, std::size_t> > meshes = {
     {"/topology/torus.off", 1},        {"/topology/double_torus.off", 2}, {"/topology/eight.off", 2},
@@ -426,4 +420,44 @@ TEST_CASE("results are also written to the user's property maps and output itera
   CHECK(fvalue == r.function);
   CHECK(points == r.feature_points);
   CHECK(points.size() == 4);
+}
+
+TEST_CASE("every method gives the same answer at any scale a double holds", "[skeleton][invariance][scale]")
+{
+  // The arrays are normalised by a power of two (Mesh_arrays::scale): scaling
+  // the input by a power of two gives bit for bit the same skeleton, and by
+  // any factor the same counts, far beyond where squared lengths overflow
+  // (1e154) or underflow (1e-160) in double.
+  const T::Soup base = jittered(T::star(5, 40));
+  auto scaled = [&](double s) {
+    T::Soup c = base;
+    for(auto& p : c.points) p = K::Point_3(s * p.x(), s * p.y(), s * p.z());
+    return mesh_of(c);
+  };
+  const Mesh reference = mesh_of(base);
+  const auto tierny = RS::enhanced_topological_skeleton(reference);
+  const auto mortara = RS::affine_invariant_skeleton(reference);
+  const RS::Heat_method_distance<Mesh> heat_reference(reference);
+  const auto heat = RS::enhanced_topological_skeleton(reference, RS::parameters::distance_policy(std::cref(heat_reference)));
+  for(const double s : {std::ldexp(1., -530), std::ldexp(1., 510), 1e-160, 1e154, 3.7e-200, 1e300}) {
+    INFO("scale " << s);
+    const Mesh m = scaled(s);
+    const bool exact = std::ldexp(1., std::ilogb(s)) == s;
+    const auto t = RS::enhanced_topological_skeleton(m);
+    const auto a = RS::affine_invariant_skeleton(m);
+    const RS::Heat_method_distance<Mesh> heat_m(m);
+    const auto h = RS::enhanced_topological_skeleton(m, RS::parameters::distance_policy(std::cref(heat_m)));
+    CHECK(summarize(m, t) == summarize(reference, tierny));
+    CHECK(summarize(m, a) == summarize(reference, mortara));
+    CHECK(summarize(m, h) == summarize(reference, heat));
+    if(exact) {
+      CHECK(t.vertex_node == tierny.vertex_node);
+      CHECK(t.function == tierny.function);
+      CHECK(a.vertex_node == mortara.vertex_node);
+      CHECK(h.function == heat.function);
+      const auto& p = t.skeleton[0].point;
+      const auto& q = tierny.skeleton[0].point;
+      CHECK(p.x() == s * q.x());
+    }
+  }
 }

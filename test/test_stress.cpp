@@ -34,6 +34,7 @@ namespace {
 
 namespace RS = Reeb_skeleton;
 namespace T = Reeb_skeleton::testing;
+using T::operator*; // matrix products (std::array: no ADL)
 using nlohmann::json;
 typedef CGAL::Surface_mesh<T::Point_3> Mesh;
 

@@ -40,7 +40,7 @@ namespace Reeb_skeleton {
 
 /// \ingroup PkgReebSkeletonConcepts
 /// A vertex index: `get(CGAL::get_initialized_vertex_index_map(tm), v)`, in
-/// `0 .. num_vertices(tm) - 1`.  32 bits: the arrays of a mesh take half the
+/// `[0, num_vertices(tm))`.  32 bits: the arrays of a mesh take half the
 /// memory of 64-bit indices, and meshes beyond that range are rejected with
 /// `Bad_input` before anything is allocated (`Input_problem::too_large`).
 typedef std::int32_t Index;
@@ -84,7 +84,15 @@ struct Mesh_arrays
   std::vector<index> out_begin;      ///< CSR offsets, size number_of_vertices + 1
   std::vector<index> out;            ///< outgoing halfedges in rotation order
   std::vector<double> length;        ///< per edge, i.e. halfedge h >> 1 (0 for virtual edges)
-  std::vector<Vec3> point;           ///< per vertex; virtual: centroid of its loop
+  std::vector<Vec3> point;           ///< per vertex, times `scale`; virtual: centroid of its loop
+  /// The points and lengths are the input's times `scale`, a power of two
+  /// that brings the largest extent of the bounding box into [1, 2): the
+  /// arithmetic of every stage (squared lengths, areas, curvatures) then
+  /// neither overflows nor underflows whatever the input's unit, and since a
+  /// product by a power of two is exact, an ordinary mesh gives bit for bit
+  /// the results it would give in its own unit.  Results in units of length
+  /// are divided by `scale` (exactly) where they leave the package.
+  double scale = 1.;
   std::vector<index> loop_of_virtual; ///< virtual vertex - number_of_real_vertices -> loop id
 
   static index opposite(index h) { return h ^ 1; }
@@ -100,6 +108,27 @@ namespace internal {
 
 /// Throws `Bad_input` (too large) unless `vertices` and `halfedges` (virtual
 /// ones included) fit in an `Index`; called before anything is allocated.
+/// The power of two that brings `extent` into [1, 2); 1 when `extent` is not
+/// positive and finite (such meshes are rejected by the entry points).
+inline double normalising_scale(double extent)
+{
+  if(!(extent > 0.) || !std::isfinite(extent)) return 1.;
+  return std::ldexp(1., -std::ilogb(extent));
+}
+
+/// The largest extent of the bounding box of `points[0 .. n)`.
+inline double bounding_box_extent(const std::vector<Vec3>& points, std::size_t n)
+{
+  if(n == 0) return 0.;
+  Vec3 lo = points[0], hi = points[0];
+  for(std::size_t i = 1; i < n; ++i)
+    for(int k = 0; k < 3; ++k) lo[k] = (std::min)(lo[k], points[i][k]), hi[k] = (std::max)(hi[k], points[i][k]);
+  double extent = 0.;
+  // Halved first: hi - lo of coordinates near the largest double would overflow.
+  for(int k = 0; k < 3; ++k) extent = (std::max)(extent, 0.5 * hi[k] - 0.5 * lo[k]);
+  return 2. * extent;
+}
+
 inline void check_index_range(std::size_t vertices, std::size_t halfedges)
 {
   const std::size_t limit = mesh_index_limit();
@@ -183,6 +212,10 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexI
     const auto& p = get(vpm, v);
     a.point[get(vim, v)] = {{CGAL::to_double(x(p)), CGAL::to_double(y(p)), CGAL::to_double(z(p))}};
   }
+  a.scale = internal::normalising_scale(internal::bounding_box_extent(a.point, std::size_t(n)));
+  if(a.scale != 1.)
+    for(index v = 0; v < n; ++v)
+      for(int k = 0; k < 3; ++k) a.point[v][k] *= a.scale;
 
   // Cap each loop: border halfedge b = (x -> y) gets the face (x->y, y->z, z->x).
   index spoke = count;

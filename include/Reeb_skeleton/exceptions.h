@@ -7,6 +7,7 @@
 #ifndef REEB_SKELETON_EXCEPTIONS_H
 #define REEB_SKELETON_EXCEPTIONS_H
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,19 @@ inline const char* to_string(Input_problem p)
   }
   return "unknown problem";
 }
+
+namespace internal {
+
+/// A number as messages print it: `%g`-like, 6 significant digits, so that
+/// 1e-200 is not "0.000000".
+inline std::string format_value(double x)
+{
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+} // namespace internal
 
 /// Thrown by the public entry points on input they cannot process.
 /// `what()` is one line: "<problem>: <detail>", e.g.

@@ -104,7 +104,9 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {                                                                              \
     return Named_function_parameters<K, CGAL::internal_np::X, self>(k, *this);  \
   }
+#ifndef DOXYGEN_RUNNING // the manual lists the package's setters, not CGAL's
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define REEB_SKELETON_MEMBER_SETTER(X, Y, Z)                                     \
@@ -130,7 +132,9 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   {                                                                              \
     return Named_function_parameters<K, CGAL::internal_np::X>(k);               \
   }
+#ifndef DOXYGEN_RUNNING // the manual lists the package's setters, not CGAL's
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define REEB_SKELETON_FREE_SETTER(X, Y, Z)                                       \

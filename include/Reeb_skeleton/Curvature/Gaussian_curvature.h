@@ -72,6 +72,10 @@ public:
 
   /// Index interface (by the default vertex index map).
   const std::vector<double>& values() const { return integrated_ ? defect_ : k_; }
+  /// `K` in the unit of the arrays (`K / Mesh_arrays::scale^2`): finite at
+  /// any input scale, where `K` itself may leave the range of a double (a
+  /// mesh 1e-160 across has curvatures near 1e320).
+  const std::vector<double>& normalised_values() const { return k_normalised_; }
   const std::vector<double>& angle_defect_values() const { return defect_; }
   const std::vector<double>& mixed_area_values() const { return area_; }
 
@@ -80,19 +84,24 @@ private:
   {
     const internal::Vertex_geometry g = internal::vertex_geometry(this->arrays(), this->triangles());
     const std::size_t n = g.angle_sum.size();
+    // The arrays are normalised (Mesh_arrays::scale): areas back to the input's unit.
+    const double s2 = this->arrays().scale * this->arrays().scale;
     defect_.resize(n);
     k_.resize(n);
+    area_.resize(n);
+    for(std::size_t v = 0; v < n; ++v) area_[v] = g.mixed_area[v] / s2;
+    k_normalised_.resize(n);
     for(std::size_t v = 0; v < n; ++v) {
       defect_[v] = (this->triangles().on_boundary[v] ? internal::pi : 2. * internal::pi) - g.angle_sum[v];
       // A vertex without face (rejected by the package's input checks) keeps
       // its defect 2 pi (a point has chi = 1) but gets K = 0, not infinity.
-      k_[v] = g.mixed_area[v] > 0. ? defect_[v] / g.mixed_area[v] : 0.;
+      k_[v] = area_[v] > 0. ? defect_[v] / area_[v] : 0.;
+      k_normalised_[v] = g.mixed_area[v] > 0. ? defect_[v] / g.mixed_area[v] : 0.;
     }
-    area_ = g.mixed_area;
   }
 
   bool integrated_;
-  std::vector<double> defect_, k_, area_;
+  std::vector<double> defect_, k_, area_, k_normalised_;
 };
 
 } // namespace Reeb_skeleton

@@ -86,6 +86,7 @@ private:
       const Vec3 nv = double(sign[v]) * normalized(g.normal[v]);
       const double kn = dot(k, nv);
       h_[v] = t.on_boundary[v] ? kn / 2. : (kn < 0. ? -norm(k) / 2. : norm(k) / 2.);
+      h_[v] *= a.scale; // 1 / length: back to the input's unit (Mesh_arrays::scale)
     }
   }
 

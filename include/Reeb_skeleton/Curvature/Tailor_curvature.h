@@ -416,10 +416,10 @@ inline void check_tailor_radii(const std::vector<double>& radii, double referenc
   for(double r : radii)
     if(!(r > 0.) || !std::isfinite(r))
       throw Bad_input(Input_problem::invalid_parameter,
-                      "Tailor radii must be positive and finite, got " + std::to_string(r));
+                      "Tailor radii must be positive and finite, got " + format_value(r));
   if(!(reference_length > 0.) || !std::isfinite(reference_length))
     throw Bad_input(Input_problem::invalid_parameter,
-                    "reference_length must be positive and finite, got " + std::to_string(reference_length));
+                    "reference_length must be positive and finite, got " + format_value(reference_length));
 }
 
 } // namespace internal
@@ -555,9 +555,15 @@ public:
   }
 
   const std::vector<double>& relative_radii() const { return relative_; }
-  /// Absolute radii: relative radii times the reference length.
-  const std::vector<double>& radii() const { return radii_; }
-  double reference_length() const { return reference_; }
+  /// Absolute radii: relative radii times the reference length, in the input's unit.
+  std::vector<double> radii() const
+  {
+    std::vector<double> r = radii_;
+    for(double& x : r) x /= this->arrays().scale;
+    return r;
+  }
+  /// In the input's unit.
+  double reference_length() const { return reference_ / this->arrays().scale; }
 
 private:
   // Calls f(v, samples of v) for every vertex; with several threads, each
@@ -584,7 +590,8 @@ private:
 
   void setup(double reference_length)
   {
-    reference_ = reference_length > 0. ? reference_length
+    // Everything here is in the arrays' normalised unit (Mesh_arrays::scale).
+    reference_ = reference_length > 0. ? reference_length * this->arrays().scale
                                        : internal::centroid_ball_diameter(this->arrays(), this->triangles());
     internal::check_tailor_radii(relative_, reference_);
     if(threads_ < 0)

@@ -80,7 +80,7 @@ public:
           // A negative value means "not reachable"; cannot happen within a
           // component, kept as +infinity for safety.
           const double x = CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
-          d[c.global[std::size_t(v)]] = x < 0. ? internal::infinity() : x;
+          d[c.global[std::size_t(v)]] = x < 0. ? internal::infinity() : x / parts_->scale;
         }
       }
       for(std::size_t i : cs.second) d[c.global[i]] = 0.;

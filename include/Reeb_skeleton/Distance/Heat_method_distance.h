@@ -130,7 +130,8 @@ public:
                     " vertices (heat underflow on a fine mesh); edge Dijkstra distances are "
                     "used there instead";
         for(std::size_t s : cs.second) local[s] = 0.;
-        for(std::size_t i = 0; i < local.size(); ++i) d[c.global[i]] = local[i];
+        // The copies are normalised (Component_meshes::scale): back to the input's unit.
+        for(std::size_t i = 0; i < local.size(); ++i) d[c.global[i]] = local[i] / parts.scale;
       }
     }
     // Outside the lock: the callback may query this policy.
@@ -210,7 +211,10 @@ private:
     if(!st.fallback_arrays[ci])
       st.fallback_arrays[ci].reset(new Mesh_arrays(make_mesh_arrays(mesh)));
     std::vector<Index> s(sources.begin(), sources.end());
-    internal::edge_dijkstra(*st.fallback_arrays[ci], s, local);
+    const Mesh_arrays& fallback = *st.fallback_arrays[ci];
+    internal::edge_dijkstra(fallback, s, local);
+    // In the copy's unit, as the heat values would have been.
+    for(double& x : local) x /= fallback.scale;
     return false;
   }
 

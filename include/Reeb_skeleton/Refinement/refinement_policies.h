@@ -49,9 +49,10 @@ struct No_refinement
 /// strong minima (`Constriction_options`, doc/constrictions.md).  The
 /// constrictions and concavity curves go to the result (`Skeleton_result`).
 ///
-/// \tparam CurvaturePolicy a `VertexCurvaturePolicy` bound to the mesh, kept
-/// by reference; `void` (default): `Gaussian_curvature`, built on the arrays
-/// of the method's `Indexed_mesh`.
+/// \tparam CurvaturePolicy a `VertexCurvaturePolicy` bound to the mesh whose
+/// values are a Gaussian curvature (1 / length^2: the depth test multiplies
+/// them by squared contour radii), kept by reference; `void` (default):
+/// `Gaussian_curvature`, built on the arrays of the method's `Indexed_mesh`.
 template <class CurvaturePolicy = void>
 class Constriction_refinement
 {
@@ -79,12 +80,15 @@ public:
   {
     Sweep_request r;
     r.record_contours = true;
+    // The analysis runs in the arrays' normalised unit (Mesh_arrays::scale),
+    // where curvatures stay finite at any input scale.
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       // The mesh's arrays were built from the same vertex point map: reuse them.
-      r.contour_scalar = internal::checked_curvature(
-        mesh, Gaussian_curvature<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()));
+      r.contour_scalar = Gaussian_curvature<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_values();
     } else {
       r.contour_scalar = internal::checked_curvature(mesh, *policy_);
+      const double s2 = mesh.arrays().scale * mesh.arrays().scale;
+      for(double& k : r.contour_scalar) k /= s2;
     }
     return r;
   }
@@ -97,15 +101,17 @@ public:
       internal::refine_at_constrictions(mesh.arrays(), m.function, g, options_, curves);
     typedef typename Result::Graph::vertex_property_type Node;
     typedef decltype(Node().point) Point;
+    const double s2 = mesh.arrays().scale * mesh.arrays().scale;
     for(const internal::Index_constriction& k : cs) {
       const Contour_record& rec = g.contours[k.record];
       typename decltype(r.constrictions)::value_type c;
       c.reeb_node = std::size_t(k.node);
       c.node_before = std::size_t(k.before), c.node_after = std::size_t(k.after);
       c.vertex = mesh.vertex(rec.vertex);
-      c.centroid = Point(rec.centroid[0], rec.centroid[1], rec.centroid[2]);
+      const double unit = 1. / mesh.arrays().scale; // the records are normalised (Mesh_arrays::scale)
+      c.centroid = Point(rec.centroid[0] * unit, rec.centroid[1] * unit, rec.centroid[2] * unit);
       c.value = m.function[rec.vertex];
-      c.concavity = k.filtered;
+      c.concavity = k.filtered * s2; // back to 1 / length^2 of the input
       for(Index v : k.loop) c.loop.push_back(mesh.vertex(v));
       r.constrictions.push_back(std::move(c));
     }
@@ -117,7 +123,8 @@ public:
         out.vertices.push_back(mesh.vertex(g.contours[i].vertex));
         out.value.push_back(m.function[g.contours[i].vertex]);
       }
-      out.raw = c.raw, out.filtered = c.filtered;
+      for(double x : c.raw) out.raw.push_back(x * s2);
+      for(double x : c.filtered) out.filtered.push_back(x * s2);
       r.concavity_curves.push_back(std::move(out));
     }
   }

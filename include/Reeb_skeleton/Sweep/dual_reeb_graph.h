@@ -29,7 +29,9 @@ void region_graph_to_skeleton(const Indexed_mesh<TriangleMesh>& mesh, const Regi
                               Skeleton<TriangleMesh, Point>& sk)
 {
   sk.clear();
-  auto to_point = [](const Vec3& p) { return Point(p[0], p[1], p[2]); };
+  // The region graph is in the arrays' normalised unit (Mesh_arrays::scale).
+  const double unit = 1. / mesh.arrays().scale;
+  auto to_point = [unit](const Vec3& p) { return Point(p[0] * unit, p[1] * unit, p[2] * unit); };
   const bool own_points = g.node_points.size() == g.nodes.size();
   const bool own_polylines = g.arc_polylines.size() == g.arcs.size();
   for(std::size_t i = 0; i < g.nodes.size(); ++i) {

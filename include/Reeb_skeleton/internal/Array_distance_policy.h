@@ -59,11 +59,17 @@ private:
   std::shared_ptr<const Mesh_arrays> arrays_;
 };
 
+/// Dijkstra on the arrays' normalised lengths, answered in the input's unit
+/// (exact: `scale` is a power of two).
 struct Edge_dijkstra_kernel
 {
   void operator()(const Mesh_arrays& a, const std::vector<Index>& s, std::vector<double>& d, double r) const
   {
-    edge_dijkstra(a, s, d, r);
+    edge_dijkstra(a, s, d, r * a.scale);
+    if(a.scale != 1.) {
+      const double unit = 1. / a.scale;
+      for(double& x : d) x *= unit;
+    }
   }
 };
 

@@ -21,6 +21,7 @@
 #ifndef REEB_SKELETON_INTERNAL_COMPONENT_MESHES_H
 #define REEB_SKELETON_INTERNAL_COMPONENT_MESHES_H
 
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -58,6 +59,9 @@ struct Component_meshes
   std::vector<Component_mesh> components; ///< numbered by their smallest vertex index
   std::vector<std::size_t> component;     ///< global vertex -> its component
   std::vector<std::size_t> local;         ///< global vertex -> local index in its component
+  /// The copies' points are the input's times `scale` (see `Mesh_arrays::scale`):
+  /// distances computed on them are divided by it.
+  double scale = 1.;
 
   std::size_t number_of_vertices() const { return component.size(); }
 };
@@ -118,12 +122,15 @@ Component_meshes make_component_meshes(const TriangleMesh& tm, VertexPointMap vp
     c.global.push_back(v);
   }
 
-  std::vector<Component_kernel::Point_3> points(n);
+  std::vector<Vec3> xyz(n);
   for(auto v : vertices(tm)) {
     const auto& p = get(vpm, v);
-    points[get(vim, v)] = Component_kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                                                    CGAL::to_double(p.z()));
+    xyz[get(vim, v)] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   }
+  out.scale = normalising_scale(bounding_box_extent(xyz, n));
+  std::vector<Component_kernel::Point_3> points(n);
+  for(std::size_t i = 0; i < n; ++i)
+    points[i] = Component_kernel::Point_3(xyz[i][0] * out.scale, xyz[i][1] * out.scale, xyz[i][2] * out.scale);
   for(Component_mesh& c : out.components)
     for(std::size_t g : c.global) c.mesh.add_vertex(points[g]);
 

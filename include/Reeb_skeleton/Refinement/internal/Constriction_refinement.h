@@ -104,7 +104,9 @@ inline std::vector<Mesh_arrays::index> contour_loop(const Mesh_arrays& a, const 
   return loop;
 }
 
-/// Mean squared distance of the loop's vertices to `centre` (r^2 of a circle).
+/// Mean squared distance of the loop's vertices to `centre` (r^2 of a
+/// circle), in the arrays' normalised unit like the curvature it is
+/// multiplied with (Mesh_arrays::scale).
 inline double mean_squared_radius(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& loop, const Vec3& centre)
 {
   if(loop.size() < 3) return 0.;
