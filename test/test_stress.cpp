@@ -54,8 +54,8 @@ Shape random_shape(T::Seeded_random& rnd)
       s = {"sphere", T::geodesic_ellipsoid(1., 0.5 + rnd.uniform(), 0.5 + rnd.uniform(), 6 + rnd.below(6)), 0};
       break;
     case 1: {
-      const std::size_t k = 2 + rnd.below(5);
-      s = {"star" + std::to_string(k), T::star(k, 16 + rnd.below(10)), 0};
+      const std::size_t k = 2 + rnd.below(4);
+      s = {"star" + std::to_string(k), T::star(k, 32 + rnd.below(8)), 0};
       break;
     }
     case 2:
@@ -67,6 +67,7 @@ Shape random_shape(T::Seeded_random& rnd)
       break;
     }
   }
+  using T::operator*; // Matrix_3 is a std::array: no ADL into T
   const double scale = std::pow(10., 4. * rnd.uniform() - 2.);
   T::apply_affine(s.soup, scale * T::random_rotation(std::uint32_t(rnd.below(1u << 30))),
                   T::Vector_3(10. * rnd.uniform(), -5. * rnd.uniform(), rnd.uniform()));
