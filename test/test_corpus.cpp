@@ -13,6 +13,8 @@
 
 #include "cli_run.h"
 
+#include <Reeb_skeleton/Refinement/low_pass_filter.h>
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -478,4 +480,21 @@ TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot
   }
   check_repair_outputs(dir + "stanford_bunny_original.off", 1); // 1113 isolated vertices
   check_repair_outputs(dir + "teapot_newell.off", 2);            // 403 duplicate points, 1 non-manifold vertex
+}
+
+TEST_CASE("corpus: a huge low-pass cutoff keeps every frequency", "[corpus][options]")
+{
+  // --cutoff 2^63 once wrapped to 0 inside the filter (2 * cutoff overflowed)
+  // and gave the mean; the program now refuses it, and the filter is right.
+  std::vector<double> x;
+  for(int i = 0; i < 37; ++i) x.push_back(std::sin(0.7 * i) + 0.1 * (i % 5));
+  const std::vector<double> all = Reeb_skeleton::ideal_low_pass_filter(x, x.size());
+  for(std::size_t cutoff : {std::size_t(1) << 63, ~std::size_t(0), std::size_t(1000)}) {
+    const std::vector<double> y = Reeb_skeleton::ideal_low_pass_filter(x, cutoff);
+    REQUIRE(y.size() == x.size());
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      CHECK(y[i] == Approx(all[i]).margin(1e-12));
+      CHECK(y[i] == Approx(x[i]).margin(1e-9));
+    }
+  }
 }

@@ -29,7 +29,8 @@ inline std::vector<double> ideal_low_pass_filter(const std::vector<double>& sign
 {
   const std::size_t n = signal.size();
   if(n < 3) return signal;
-  const std::size_t terms = std::min(2 * cutoff, n - 1);
+  // min(2 cutoff, n - 1) without the overflow of 2 cutoff (a cutoff of 2^63 was 0).
+  const std::size_t terms = cutoff >= (n - 1) / 2 + 1 ? n - 1 : std::min(2 * cutoff, n - 1);
   const double pi = 3.14159265358979323846;
   // x_t = c_0 / n + (2 / n) sum_{k=1..terms} c_k cos(pi k (t + 1/2) / n),
   // c_k = sum_t x_t cos(pi k (t + 1/2) / n); cos(k a) by the Chebyshev recurrence.
