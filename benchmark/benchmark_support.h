@@ -77,6 +77,19 @@ inline double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+/// The shortest of `runs` runs of `f()`, in seconds.
+template <class F>
+double best_of(int runs, F f)
+{
+  double best = 1e300;
+  for(int i = 0; i < runs; ++i) {
+    const auto t = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, seconds_since(t));
+  }
+  return best;
+}
+
 } // namespace benchmark
 } // namespace Reeb_skeleton
 

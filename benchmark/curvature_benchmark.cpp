@@ -40,17 +40,7 @@ typedef RS::Index Index;
 
 namespace {
 
-template <class F>
-double best_of(int runs, F f)
-{
-  double best = 1e30;
-  for(int i = 0; i < runs; ++i) {
-    const auto t = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, RS::benchmark::seconds_since(t));
-  }
-  return best;
-}
+using RS::benchmark::best_of;
 
 } // namespace
 

@@ -54,16 +54,7 @@ typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
 
-double best_of(int runs, const std::function<void()>& f)
-{
-  double best = 1e300;
-  for(int i = 0; i < runs; ++i) {
-    const auto t = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, RS::benchmark::seconds_since(t));
-  }
-  return best;
-}
+using RS::benchmark::best_of;
 
 void line(const std::string& mesh, std::size_t faces, const std::string& stage, double seconds, double baseline = -1.)
 {

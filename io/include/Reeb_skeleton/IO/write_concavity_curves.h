@@ -97,11 +97,11 @@ template <class VertexDescriptor>
 void write_concavity_curves(const std::string& path, const std::vector<Concavity_curve<VertexDescriptor> >& curves,
                             const std::vector<std::vector<VertexDescriptor> >& constriction_vertices = {})
 {
-  internal::Output_file out(path);
   const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
-  if(svg) write_concavity_svg(out.stream(), curves, constriction_vertices);
-  else write_concavity_csv(out.stream(), curves, constriction_vertices);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) {
+    if(svg) write_concavity_svg(os, curves, constriction_vertices);
+    else write_concavity_csv(os, curves, constriction_vertices);
+  });
 }
 
 } // namespace IO

@@ -233,9 +233,9 @@ void write_ply_soup_with_vertex_parts(const std::string& path, const std::vector
                                       const PolygonRange& polygons, const std::vector<std::size_t>& vertex_parts,
                                       const std::vector<std::size_t>& highlighted = {}, Rgb highlight = Rgb(255, 0, 0))
 {
-  internal::Output_file out(path);
-  write_ply_soup_with_vertex_parts(out.stream(), points, polygons, vertex_parts, highlighted, highlight);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) {
+    write_ply_soup_with_vertex_parts(os, points, polygons, vertex_parts, highlighted, highlight);
+  });
 }
 
 /// The same, to the file `path`; throws `Write_error` if it cannot be written (no partial file is left).
@@ -246,9 +246,9 @@ void write_ply_with_vertex_parts(const std::string& path, const TriangleMesh& tm
                                  const VertexRange& highlighted = VertexRange(), Rgb highlight = Rgb(255, 0, 0),
                                  const NamedParameters& np = parameters::default_values())
 {
-  internal::Output_file out(path);
-  write_ply_with_vertex_parts(out.stream(), tm, vertex_parts, highlighted, highlight, np);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) {
+    write_ply_with_vertex_parts(os, tm, vertex_parts, highlighted, highlight, np);
+  });
 }
 
 template <class TriangleMesh, class FacePartMap,
@@ -258,9 +258,9 @@ void write_ply_with_face_parts(const std::string& path, const TriangleMesh& tm, 
                                const VertexRange& highlighted = VertexRange(), Rgb highlight = Rgb(255, 0, 0),
                                const NamedParameters& np = parameters::default_values())
 {
-  internal::Output_file out(path);
-  write_ply_with_face_parts(out.stream(), tm, face_parts, highlighted, highlight, np);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) {
+    write_ply_with_face_parts(os, tm, face_parts, highlighted, highlight, np);
+  });
 }
 
 } // namespace IO

@@ -52,9 +52,7 @@ void write_polylines(std::ostream& os, const PolylineRange& polylines)
 template <class PolylineRange>
 void write_polylines(const std::string& path, const PolylineRange& polylines)
 {
-  internal::Output_file out(path);
-  write_polylines(out.stream(), polylines);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) { write_polylines(os, polylines); });
 }
 
 /// Writes the arcs of a skeleton in edge order, each as its polyline, or as
@@ -83,9 +81,7 @@ void write_skeleton_polylines(std::ostream& os, const Skeleton<TriangleMesh, Poi
 template <class TriangleMesh, class Point>
 void write_skeleton_polylines(const std::string& path, const Skeleton<TriangleMesh, Point>& skeleton)
 {
-  internal::Output_file out(path);
-  write_skeleton_polylines(out.stream(), skeleton);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) { write_skeleton_polylines(os, skeleton); });
 }
 
 } // namespace IO

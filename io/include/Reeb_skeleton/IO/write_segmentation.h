@@ -61,17 +61,13 @@ void write_segmentation(std::ostream& os, const TriangleMesh& tm, FacePartMap fa
 template <class IntegerRange>
 void write_segmentation(const std::string& path, const IntegerRange& face_parts)
 {
-  internal::Output_file out(path);
-  write_segmentation(out.stream(), face_parts);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) { write_segmentation(os, face_parts); });
 }
 
 template <class TriangleMesh, class FacePartMap>
 void write_segmentation(const std::string& path, const TriangleMesh& tm, FacePartMap face_parts)
 {
-  internal::Output_file out(path);
-  write_segmentation(out.stream(), tm, face_parts);
-  out.commit();
+  internal::write_file(path, [&](std::ostream& os) { write_segmentation(os, tm, face_parts); });
 }
 
 /// Reads a segmentation: one non-negative integer per line (blank lines and
