@@ -102,7 +102,10 @@ T::Soup tetrahedra(std::size_t n)
 }
 
 // Times every stage on `path`; returns the whole read_mesh_sm time.
-double measure(const std::string& name, const std::string& path, std::size_t faces, double baseline = -1.)
+// `cgal_to_mesh`: also time CGAL's soup-to-mesh conversion (quadratic in the
+// valence: 207 s on fan_100k, so skipped there).
+double measure(const std::string& name, const std::string& path, std::size_t faces, double baseline = -1.,
+               bool cgal_to_mesh = true)
 {
   const int runs = faces < 500000 ? 3 : 1;
   std::vector<Point> points;
@@ -118,10 +121,11 @@ double measure(const std::string& name, const std::string& path, std::size_t fac
          Mesh m;
          RS::IO::internal::build_triangle_mesh(points, triangles, m, get(CGAL::vertex_point, m));
        }));
-  line(name, faces, "cgal_to_mesh", best_of(runs, [&] {
-         Mesh m;
-         CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
-       }));
+  if(cgal_to_mesh)
+    line(name, faces, "cgal_to_mesh", best_of(runs, [&] {
+           Mesh m;
+           CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
+         }));
   const double sm = best_of(runs, [&] {
     Mesh m;
     RS::IO::read_mesh(path, m);
@@ -167,7 +171,7 @@ int main(int argc, char** argv)
     const double base = star_baseline(s.triangles.size());
     const std::string path = "/tmp/reeb_skeleton_read_fan.off";
     T::write_off(s, path);
-    measure("fan_" + std::to_string(n / 1000) + "k", path, s.triangles.size(), base);
+    measure("fan_" + std::to_string(n / 1000) + "k", path, s.triangles.size(), base, /*cgal_to_mesh*/ quick);
   }
   {
     const T::Soup s = tetrahedra(n);
