@@ -40,7 +40,12 @@
   X(reference_length_t, reference_length, reference_length)                       \
   X(feature_region_map_t, feature_region_map, feature_region_map)                 \
   X(number_of_threads_t, number_of_threads, number_of_threads)                    \
-  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings)
+  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings) \
+  /* Feature-sensitive metric, integral invariants, feature classification and */ \
+  /* editing (paper 003, SPEC section 4; doc/feature_classification.md).        */ \
+  X(fs_weight_t, fs_weight, fs_weight)                                            \
+  X(normal_scale_t, normal_scale, normal_scale)                                   \
+  X(invariant_radii_t, invariant_radii, invariant_radii)
 
 namespace Reeb_skeleton {
 

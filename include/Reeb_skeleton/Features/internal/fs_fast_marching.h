@@ -1,0 +1,176 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Fast marching on the triangles of the image manifold (SPEC 4.1).
+//
+// Why not edge Dijkstra: distances along edge paths overestimate geodesic
+// distance by up to ~15 % and depend on the triangulation's directions; a
+// geodesic disk grown by edges is a polygon (a hexagon on a regular grid,
+// compactness 0.072 instead of 1/(4 pi) = 0.080), which is exactly what the
+// integral invariants measure.  Each triangle of the mesh maps to a flat
+// triangle of R^6 with the fs lengths of its edges, so the update is planar:
+// unfold the triangle (A, B, C) in the plane, place the virtual point source
+// S at distances d_A, d_B from A, B on the far side of AB, and take |SC| when
+// the segment SC crosses AB (exact for a point source on a planar region);
+// otherwise the better of the two edge paths.  Accepted vertices only feed
+// updates, as in Dijkstra.  Why not CGAL's `Surface_mesh_shortest_path`: it
+// is exact in R^3 only (no metric of our own) and O(n^2) in the worst case.
+
+#ifndef REEB_SKELETON_FEATURES_INTERNAL_FS_FAST_MARCHING_H
+#define REEB_SKELETON_FEATURES_INTERNAL_FS_FAST_MARCHING_H
+
+#include <Reeb_skeleton/Features/internal/fs_embedding.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
+#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/internal/Triangle_arrays.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace Reeb_skeleton {
+namespace internal {
+
+/// fs length of every edge (by edge id, halfedge >> 1); 0 for the spokes of
+/// the virtual vertices, which no fs computation crosses.
+inline std::vector<double> fs_edge_lengths(const Mesh_arrays& a, const Fs_embedding& e)
+{
+  std::vector<double> l(a.number_of_halfedges() / 2, 0.);
+  for(Mesh_arrays::index h = 0; h < a.number_of_halfedges(); h += 2) {
+    const Mesh_arrays::index u = a.target[h], v = a.target[h + 1];
+    if(!a.is_virtual(u) && !a.is_virtual(v)) l[h >> 1] = e.length(a.point, u, v);
+  }
+  return l;
+}
+
+/// Distance at C of a point source seen at distances dA, dB from A, B, in
+/// the planar triangle with |AB| = c, |AC| = b, |BC| = a; the better edge
+/// path if the straight line from the source to C misses the segment AB.
+inline double unfolded_update(double dA, double dB, double a, double b, double c)
+{
+  const double edge_paths = (std::min)(dA + b, dB + a);
+  if(!(c > 0.)) return edge_paths;
+  const double sx = (dA * dA - dB * dB + c * c) / (2. * c);
+  const double sy2 = dA * dA - sx * sx;
+  const double cx = (b * b - a * a + c * c) / (2. * c);
+  const double cy2 = b * b - cx * cx;
+  if(sy2 < 0. || cy2 <= 0.) return edge_paths; // |dA - dB| > c: no source fits
+  const double sy = -std::sqrt(sy2), cy = std::sqrt(cy2);
+  const double t = -sy / (cy - sy);           // where SC meets the line AB
+  const double x = sx + t * (cx - sx);
+  if(x < 0. || x > c) return edge_paths;
+  const double dx = cx - sx, dy = cy - sy;
+  return (std::min)(edge_paths, std::sqrt(dx * dx + dy * dy));
+}
+
+/// The faces around every vertex u as (p, q, |up|, |uq|, |pq|) in rotation
+/// order, contiguous: the marching loop reads nothing else (a third faster
+/// than going through `Triangle_arrays` and the edge lengths).
+struct Fs_fans
+{
+  typedef Mesh_arrays::index index;
+  struct Corner
+  {
+    index p, q;
+    double up, uq, pq;
+  };
+  std::vector<index> begin; ///< CSR offsets, per real vertex + 1
+  std::vector<Corner> corner;
+
+  Fs_fans(const Triangle_arrays& t, const std::vector<double>& edge_length)
+    : begin(t.face_begin)
+  {
+    corner.reserve(t.faces_around.size());
+    for(index u = 0; u < t.number_of_vertices; ++u)
+      for(index j = t.face_begin[u]; j < t.face_begin[u + 1]; ++j) {
+        const index f = t.faces_around[j];
+        const int c = t.corner(f, u);
+        corner.push_back({t.vertex[f][(c + 1) % 3], t.vertex[f][(c + 2) % 3], edge_length[t.edge[f][c]],
+                          edge_length[t.edge[f][(c + 2) % 3]], edge_length[t.edge[f][(c + 1) % 3]]});
+      }
+  }
+};
+
+/// Reusable fast-marching front on the real triangles of a mesh.  `run`
+/// grows from sources up to a radius; the vertices it touched keep their
+/// values (accepted: <= radius; trial: > radius, an upper bound from
+/// accepted neighbours) until the next `run` or `reset`.
+class Fs_marcher
+{
+public:
+  typedef Mesh_arrays::index index;
+
+  explicit Fs_marcher(const Fs_fans& fans)
+    : fans_(fans), d_(fans.begin.size() - 1, infinity()), state_(fans.begin.size() - 1, 0)
+  {}
+
+  template <class SourceRange>
+  void run(const SourceRange& sources, double radius)
+  {
+    reset();
+    for(index s : sources)
+      if(d_[s] != 0.) touch(s, 0.);
+    while(!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      const Entry top = heap_.back();
+      heap_.pop_back();
+      const index u = top.second;
+      if(state_[u] == 2 || top.first > d_[u]) continue; // stale
+      if(top.first > radius) break;
+      state_[u] = 2;
+      const double du = d_[u];
+      const Fs_fans::Corner* c = fans_.corner.data() + fans_.begin[u];
+      const Fs_fans::Corner* end = fans_.corner.data() + fans_.begin[u + 1];
+      for(; c != end; ++c) {
+        relax(c->p, state_[c->q] == 2 ? unfolded_update(du, d_[c->q], c->pq, c->up, c->uq) : du + c->up);
+        relax(c->q, state_[c->p] == 2 ? unfolded_update(du, d_[c->p], c->pq, c->uq, c->up) : du + c->uq);
+      }
+    }
+    heap_.clear();
+  }
+
+  void run(index source, double radius)
+  {
+    const index s[1] = {source};
+    run(s, radius);
+  }
+
+  /// Restores +infinity on every touched vertex.
+  void reset()
+  {
+    for(index v : touched_) d_[v] = infinity(), state_[v] = 0;
+    touched_.clear();
+  }
+
+  const std::vector<double>& distance() const { return d_; }
+  const std::vector<index>& touched() const { return touched_; }
+  bool accepted(index v) const { return state_[v] == 2; }
+
+private:
+  typedef std::pair<double, index> Entry;
+
+  void touch(index v, double value)
+  {
+    if(state_[v] == 0) touched_.push_back(v), state_[v] = 1;
+    d_[v] = value;
+    heap_.emplace_back(value, v);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+  }
+  void relax(index v, double value)
+  {
+    if(state_[v] != 2 && value < d_[v]) touch(v, value);
+  }
+
+  const Fs_fans& fans_;
+  std::vector<double> d_;
+  std::vector<signed char> state_;
+  std::vector<index> touched_;
+  std::vector<Entry> heap_; // a binary heap kept by std::push_heap / pop_heap: cleared without freeing
+};
+
+} // namespace internal
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_FEATURES_INTERNAL_FS_FAST_MARCHING_H
