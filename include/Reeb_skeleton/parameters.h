@@ -45,7 +45,8 @@
   /* editing (paper 003, SPEC section 4; doc/feature_classification.md).        */ \
   X(fs_weight_t, fs_weight, fs_weight)                                            \
   X(normal_scale_t, normal_scale, normal_scale)                                   \
-  X(invariant_radii_t, invariant_radii, invariant_radii)
+  X(invariant_radii_t, invariant_radii, invariant_radii)                          \
+  X(feature_options_t, feature_options, feature_options)
 
 namespace Reeb_skeleton {
 

@@ -30,6 +30,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -42,7 +43,10 @@ struct Integral_invariant_sample
   double compactness = 0.;    ///< f_com = A / L^2 (0 when L = 0)
   double distance_ratio = 1.; ///< d_min / r, in (0, 1]
   double kappa = 0.;          ///< kappa_max = sqrt((r / d_min)^2 - 1) / w, in 1 / unit length (0 when w = 0)
-  double mean_curvature = 0.; ///< H from the height of the disk's centroid, in 1 / unit length; > 0 convex
+  /// H, from the height of the centroid of the *Euclidean* geodesic disk of
+  /// the same radius (an fs disk beside a sharp edge stops at the edge and
+  /// cannot see it bend), in 1 / unit length; > 0 convex.
+  double mean_curvature = 0.;
   bool open = false;          ///< the disk reaches the mesh boundary (L, f_com are then too small)
 };
 
@@ -185,7 +189,9 @@ class Integral_invariants : public internal::Curvature_policy_base<TriangleMesh>
 
 public:
   /// {0.015, 0.025, 0.04}: two to four mean edge lengths of the shared test
-  /// meshes (their mean edge is 0.9 - 1.8 % of the unit length).
+  /// meshes (their mean edge is 0.9 - 1.8 % of the unit length).  Without
+  /// `invariant_radii`, the radii are at least 1.2, 2 and 3 mean edge
+  /// lengths of the input (a coarse mesh gets larger disks).
   static std::vector<double> default_radii() { return {0.015, 0.025, 0.04}; }
   /// Default threshold on `kappa` for the consumers of a curvature policy
   /// (`curvature_feature_points`): kappa_max above 5 / unit length, a radius
@@ -235,7 +241,9 @@ private:
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    relative_ = internal::to_radii(choose_parameter(get_parameter(np, internal_np::invariant_radii), default_radii()));
+    auto given = get_parameter(np, internal_np::invariant_radii);
+    const bool defaults = std::is_same<decltype(given), CGAL::internal_np::Param_not_found>::value;
+    relative_ = internal::to_radii(choose_parameter(given, default_radii()));
     internal::check_invariant_radii(relative_);
     int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
     if(threads < 0)
@@ -247,6 +255,20 @@ private:
       choose_parameter(get_parameter(np, internal_np::reference_length), -1.));
     radii_.clear();
     for(double r : relative_) radii_.push_back(r * embedding_.unit);
+    if(defaults) {
+      // A disk must span a few triangles to be measured at all: on a coarse
+      // mesh the default radii grow to 1.2, 2 and 3 mean edge lengths.
+      double sum = 0.;
+      std::size_t count = 0;
+      for(double l : this->arrays().length)
+        if(l > 0.) sum += l, ++count;
+      const double e = count ? sum / double(count) : 0.;
+      const double at_least[3] = {1.2 * e, 2. * e, 3. * e};
+      for(std::size_t k = 0; k < radii_.size(); ++k) {
+        radii_[k] = (std::max)(radii_[k], at_least[k]);
+        relative_[k] = radii_[k] / embedding_.unit;
+      }
+    }
     sorted_ = radii_;
     std::sort(sorted_.begin(), sorted_.end());
     rank_.clear();
@@ -265,22 +287,34 @@ private:
     // Blocks of consecutive vertices (close on the mesh: warm caches),
     // interleaved over the threads; each vertex's slots are written once.
     const internal::Fs_fans fans(t, length);
+    // The Euclidean disks of the mean curvature: the same marching on R^3 lengths.
+    internal::Fs_embedding flat = embedding_;
+    flat.weight = 0.;
+    const std::vector<double> flat_length = W > 0. ? internal::fs_edge_lengths(a, flat) : length;
+    const internal::Fs_fans flat_fans(t, flat_length);
     auto work = [&](index first_block, index stride) {
-      internal::Fs_marcher marcher(fans);
+      internal::Fs_marcher marcher(fans), flat_marcher(flat_fans);
       internal::Disk_measure disk(a, t);
-      std::vector<Integral_invariant_sample> one(radii_.size());
+      std::vector<Integral_invariant_sample> one(radii_.size()), flat_one(radii_.size());
       const index block = 256;
       for(index b = first_block * block; b < n; b += stride * block)
         for(index v = b; v < (std::min)(n, b + block); ++v) {
           marcher.run(v, sorted_.back());
           disk.measure(v, embedding_.normal[v], sorted_, marcher.distance(), marcher.touched(), one.data());
+          if(W > 0.) {
+            flat_marcher.run(v, sorted_.back());
+            disk.measure(v, embedding_.normal[v], sorted_, flat_marcher.distance(), flat_marcher.touched(),
+                         flat_one.data());
+          } else {
+            flat_one = one;
+          }
           for(std::size_t k = 0; k < radii_.size(); ++k) {
             Integral_invariant_sample s = one[rank_[k]];
             if(W > 0. && s.distance_ratio > 0.) {
               const double q = 1. / s.distance_ratio;
               s.kappa = std::sqrt((std::max)(0., q * q - 1.)) / W * embedding_.unit;
             }
-            s.mean_curvature *= embedding_.unit;
+            s.mean_curvature = flat_one[rank_[k]].mean_curvature * embedding_.unit;
             samples_[k][v] = s;
           }
         }

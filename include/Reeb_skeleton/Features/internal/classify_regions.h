@@ -1,0 +1,406 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature filter, morphology, regions and classification on index arrays
+// (Lai et al. 2007, sections III and IV-B; SPEC 4.3 - 4.6).  The public
+// entry point is `classify_features()` (<Reeb_skeleton/classify_features.h>).
+
+#ifndef REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
+#define REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
+
+#include <Reeb_skeleton/Curvature/Integral_invariants.h>
+#include <Reeb_skeleton/Features/internal/face_sets.h>
+#include <Reeb_skeleton/Features/internal/region_shape.h>
+#include <Reeb_skeleton/exceptions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonFeatures
+/// The class of a feature region (SPEC 4.6).
+enum class Feature_kind {
+  ridge,   ///< elongated, convex across (a sharp or blended convex edge)
+  valley,  ///< elongated, concave across
+  prong,   ///< a protrusion: one boundary loop, area above l_b^2 / (2 pi), a round top
+  bridge,  ///< a handle: two boundary loops, tube longer than wide, convex around
+  tunnel,  ///< a hole through the solid: two boundary loops, concave around
+  unknown  ///< none of the above
+};
+
+inline const char* to_string(Feature_kind k)
+{
+  switch(k) {
+    case Feature_kind::ridge: return "ridge";
+    case Feature_kind::valley: return "valley";
+    case Feature_kind::prong: return "prong";
+    case Feature_kind::bridge: return "bridge";
+    case Feature_kind::tunnel: return "tunnel";
+    case Feature_kind::unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgReebSkeletonFeatures
+/// Thresholds and sizes of the feature classification, each a named
+/// parameter of `classify_features()` (same name) with a documented default.
+struct Feature_classification_options
+{
+  /// R1, strong: `d_min / r` below this at some radius makes a vertex surely featured.
+  double strong_ratio = 0.6;
+  /// R1, weak (hysteresis): vertices below this may extend a strongly featured region.
+  double weak_ratio = 0.8;
+  /// R3: `f_com > round_compactness / (4 pi)` (at the largest radius) marks a round top.
+  double round_compactness = 0.9;
+  /// Rings of the morphological closing of the weak set.
+  unsigned closing_rings = 1;
+  /// Regions smaller than this (relative to the unit length squared) are
+  /// removed; holes smaller than it are filled.
+  double min_region_area = 2e-4;
+  /// Smallest skeleton ratio l_s / l_b of a ridge or valley (the paper: about 0.5).
+  double ridge_skeleton_ratio = 0.2;
+  /// A prong has area A > prong_area_factor * l_b^2 / (2 pi).
+  double prong_area_factor = 1.;
+  /// Multi-scale prong detection: the weak ratio is scaled by these factors,
+  /// from strict to loose; a prong is kept at the largest scale before it
+  /// merges into a region that is not a prong.
+  std::vector<double> prong_scales = {0.6, 0.8, 1.};
+};
+
+namespace internal {
+
+inline void check_classification_options(const Feature_classification_options& o)
+{
+  auto bad = [](const std::string& what) { throw Bad_input(Input_problem::invalid_parameter, what); };
+  if(!(o.strong_ratio > 0. && o.strong_ratio <= o.weak_ratio && o.weak_ratio <= 1.))
+    bad("need 0 < strong_ratio <= weak_ratio <= 1");
+  if(!(o.round_compactness > 0. && o.round_compactness <= 1.)) bad("round_compactness must lie in (0, 1]");
+  if(!(o.min_region_area >= 0.) || !std::isfinite(o.min_region_area)) bad("min_region_area must be >= 0");
+  if(!(o.ridge_skeleton_ratio >= 0.) || !std::isfinite(o.ridge_skeleton_ratio)) bad("ridge_skeleton_ratio must be >= 0");
+  if(!(o.prong_area_factor > 0.) || !std::isfinite(o.prong_area_factor)) bad("prong_area_factor must be > 0");
+  for(double s : o.prong_scales)
+    if(!(s > 0.) || !std::isfinite(s)) bad("prong_scales must be positive");
+}
+
+struct Index_feature_region
+{
+  typedef Mesh_arrays::index index;
+  Feature_kind kind = Feature_kind::unknown;
+  Region_shape shape;
+  index top = -1;           ///< prong: its top point
+  double convexity = 0.;    ///< area-weighted mean of H (1 / unit length)
+  double skeleton_ratio = 0.;
+};
+
+struct Index_classification
+{
+  std::vector<Index_feature_region> regions;
+  std::vector<Mesh_arrays::index> face_region; ///< per face of the triangle arrays, -1 for none
+  std::vector<double> response;                ///< per vertex: min over radii of d_min / r
+};
+
+/// Everything the classification needs of the mesh and its invariants.
+class Feature_classifier
+{
+public:
+  typedef Mesh_arrays::index index;
+
+  Feature_classifier(const Mesh_arrays& a, const Triangle_arrays& t,
+                     const std::vector<std::vector<Integral_invariant_sample> >& samples, double unit,
+                     const Feature_classification_options& o)
+    : a_(a), t_(t), o_(o), area_(face_areas(a, t)), unit_(unit)
+  {
+    const index n = t.number_of_vertices;
+    ratio_.assign(n, 1.);
+    round_.assign(n, 0);
+    h_.assign(n, 0.);
+    for(const auto& per_radius : samples)
+      for(index v = 0; v < n; ++v) ratio_[v] = (std::min)(ratio_[v], per_radius[v].distance_ratio);
+    const auto& largest = samples.back();
+    const auto& middle = samples[samples.size() / 2];
+    for(index v = 0; v < n; ++v) {
+      round_[v] = largest[v].compactness * 4. * pi > o.round_compactness;
+      h_[v] = middle[v].mean_curvature;
+    }
+    min_area_ = o.min_region_area * unit * unit;
+  }
+
+  Index_classification run() const
+  {
+    Index_classification out;
+    out.response = ratio_;
+    // Multi-scale prongs: the faces of the prongs fixed at some scale.
+    std::vector<Face_set> fixed_prongs = multiscale_prongs();
+    Face_set selected = feature_faces(o_.weak_ratio);
+    Face_set taken(t_.number_of_faces(), 0);
+    for(const Face_set& p : fixed_prongs) {
+      std::vector<index> faces;
+      for(index f = 0; f < t_.number_of_faces(); ++f)
+        if(p[f] && !taken[f]) faces.push_back(f), taken[f] = 1;
+      if(faces.empty()) continue;
+      Index_feature_region r = describe(faces);
+      r.kind = Feature_kind::prong;
+      r.top = top_of(r.shape);
+      out.regions.push_back(std::move(r));
+    }
+    for(index f = 0; f < t_.number_of_faces(); ++f) selected[f] = selected[f] && !taken[f];
+    flip_small_components(t_, area_, selected, 1, min_area_);
+    std::vector<index> comp;
+    const index nc = face_components(t_, selected, 1, comp);
+    std::vector<std::vector<index> > members(nc);
+    for(index f = 0; f < t_.number_of_faces(); ++f)
+      if(comp[f] >= 0) members[comp[f]].push_back(f);
+    for(const auto& m : members) classify_patch(m, out.regions);
+    out.face_region.assign(t_.number_of_faces(), -1);
+    for(std::size_t i = 0; i < out.regions.size(); ++i)
+      for(index f : out.regions[i].shape.faces) out.face_region[f] = index(i);
+    return out;
+  }
+
+  /// Faces of the feature regions for a weak threshold: the paper's filter,
+  /// closing, hysteresis, cleaning and hole filling.
+  Face_set feature_faces(double weak_ratio) const
+  {
+    const index n = t_.number_of_vertices;
+    std::vector<char> strong(n), weak(n);
+    for(index v = 0; v < n; ++v) {
+      strong[v] = ratio_[v] < (std::min)(o_.strong_ratio, weak_ratio);
+      weak[v] = ratio_[v] < weak_ratio;
+    }
+    const Face_set s = faces_from_vertices(t_, strong);
+    Face_set w = faces_from_vertices(t_, weak);
+    close(t_, w, o_.closing_rings);
+    Face_set r = hysteresis(t_, s, w);
+    flip_small_components(t_, area_, r, 1, min_area_);
+    flip_small_components(t_, area_, r, 0, min_area_);
+    return r;
+  }
+
+private:
+  Index_feature_region describe(const std::vector<index>& faces) const
+  {
+    Face_set in(t_.number_of_faces(), 0);
+    for(index f : faces) in[f] = 1;
+    Index_feature_region r;
+    r.shape = region_shape(a_, t_, area_, faces, in);
+    double hs = 0.;
+    for(index f : faces)
+      hs += area_[f] * (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+    r.convexity = r.shape.area > 0. ? hs / r.shape.area : 0.;
+    r.skeleton_ratio = r.shape.boundary_length > 0. ? r.shape.skeleton_length / r.shape.boundary_length : 0.;
+    return r;
+  }
+
+  /// The prong's top point: the deepest round, strongly featured vertex of
+  /// the region (R1 and R3), or -1.
+  index top_of(const Region_shape& s) const
+  {
+    index best = -1;
+    double best_h = -infinity();
+    for(index f : s.faces)
+      for(index v : t_.vertex[f])
+        if(round_[v] && ratio_[v] < o_.strong_ratio && h_[v] > best_h) best_h = h_[v], best = v;
+    return best;
+  }
+
+  bool is_prong(const Index_feature_region& r) const
+  {
+    const double lb = r.shape.boundary_length;
+    return r.shape.loops.size() == 1 && r.convexity > 0. &&
+           r.shape.area > o_.prong_area_factor * lb * lb / (2. * pi) && top_of(r.shape) >= 0;
+  }
+
+  /// Classifies one edge-connected patch; appends its region(s).
+  void classify_patch(const std::vector<index>& faces, std::vector<Index_feature_region>& out) const
+  {
+    Index_feature_region whole = describe(faces);
+    if(is_prong(whole)) {
+      whole.kind = Feature_kind::prong;
+      whole.top = top_of(whole.shape);
+      out.push_back(std::move(whole));
+      return;
+    }
+    // Ridges and valleys side by side: segment by the sign of H, merging
+    // parts smaller than the cleaning area into their neighbours.
+    Face_set convex = convexity_labels(faces);
+    double convex_area = 0.;
+    for(index f : faces) convex_area += convex[f] ? area_[f] : 0.;
+    const double share = whole.shape.area > 0. ? convex_area / whole.shape.area : 0.;
+    if(whole.shape.loops.size() == 2 && bridge_like(whole) && (share > 0.9 || share < 0.1)) {
+      whole.kind = share > 0.5 ? Feature_kind::bridge : Feature_kind::tunnel;
+      out.push_back(std::move(whole));
+      return;
+    }
+    for(int pass = 0; pass < 2; ++pass) {
+      for(char value : {char(1), char(0)}) {
+        Face_set part(t_.number_of_faces(), 0);
+        for(index f : faces) part[f] = convex[f] == value;
+        std::vector<index> c;
+        const index nc = face_components(t_, part, 1, c);
+        std::vector<double> total(nc, 0.);
+        for(index f : faces)
+          if(c[f] >= 0) total[c[f]] += area_[f];
+        for(index f : faces)
+          if(c[f] >= 0 && total[c[f]] < min_area_) convex[f] = !value;
+      }
+    }
+    for(char value : {char(1), char(0)}) {
+      Face_set part(t_.number_of_faces(), 0);
+      for(index f : faces) part[f] = convex[f] == value;
+      std::vector<index> c;
+      const index nc = face_components(t_, part, 1, c);
+      std::vector<std::vector<index> > members(nc);
+      for(index f : faces)
+        if(c[f] >= 0) members[c[f]].push_back(f);
+      for(auto& m : members) {
+        Index_feature_region r = describe(m);
+        if(value && is_prong(r)) {
+          r.kind = Feature_kind::prong;
+          r.top = top_of(r.shape);
+        } else if(r.skeleton_ratio >= o_.ridge_skeleton_ratio || r.shape.loops.size() != 1 || !value) {
+          r.kind = value ? Feature_kind::ridge : Feature_kind::valley;
+        } else {
+          r.kind = Feature_kind::unknown;
+        }
+        out.push_back(std::move(r));
+      }
+    }
+  }
+
+  /// Per face of the patch: 1 convex, 0 concave, by the sign of H; faces
+  /// flatter than `flat_curvature` (|H| below it, 1 / unit length) take the
+  /// label of the nearest decided face (breadth-first over the patch), since
+  /// beside a sharp edge their sign is noise.
+  Face_set convexity_labels(const std::vector<index>& faces) const
+  {
+    Face_set convex(t_.number_of_faces(), 0);
+    std::vector<signed char> label(t_.number_of_faces(), -2); // -2 outside, -1 undecided
+    std::vector<index> queue;
+    double total = 0.;
+    for(index f : faces) {
+      const double h = (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+      total += h * area_[f];
+      label[f] = std::abs(h) < flat_curvature ? -1 : (h > 0. ? 1 : 0);
+      if(label[f] >= 0) queue.push_back(f);
+    }
+    if(queue.empty()) // a flat patch: one label for all
+      for(index f : faces) label[f] = total > 0., queue.push_back(f);
+    for(std::size_t head = 0; head < queue.size(); ++head) {
+      const index f = queue[head];
+      for(index g : t_.neighbour[f])
+        if(g >= 0 && label[g] == -1) label[g] = label[f], queue.push_back(g);
+    }
+    for(index f : faces) convex[f] = label[f] == 1;
+    return convex;
+  }
+  static constexpr double flat_curvature = 2.;
+
+  /// Two loops far apart for their length: a tube (bridge or tunnel), not a ring-shaped ridge.
+  bool bridge_like(const Index_feature_region& r) const
+  {
+    const double half = r.shape.boundary_length / 2.; // mean loop length
+    const double width = half > 0. ? r.shape.area / half : 0.;
+    return width > half / pi;
+  }
+
+  /// Prongs at several scales.  The scale is the distance from a top (a
+  /// component of round, strongly featured vertices, R1 and R3): every top
+  /// grows over the feature faces in order of distance (all tops at once, so
+  /// each face goes to its nearest top), and a prong is the largest grown
+  /// set before its front widens to more than twice its median length so
+  /// far (it reaches the body it stands on) or it meets another top's faces;
+  /// it is kept if it passes the prong test (one loop, A > l_b^2 / 2 pi).
+  /// The feature faces are those of the loosest scale of `prong_scales`.
+  std::vector<Face_set> multiscale_prongs() const
+  {
+    const double loosest = *std::max_element(o_.prong_scales.begin(), o_.prong_scales.end());
+    const Face_set sel = feature_faces(o_.weak_ratio * loosest);
+    const index nf = t_.number_of_faces();
+    // Tops: faces of the selection with three top vertices, in components.
+    Face_set top(nf, 0);
+    for(index f = 0; f < nf; ++f) {
+      bool all = sel[f];
+      for(index v : t_.vertex[f]) all = all && round_[v] && ratio_[v] < o_.strong_ratio;
+      top[f] = all;
+    }
+    std::vector<index> top_comp;
+    const index nt = face_components(t_, top, 1, top_comp);
+    // Multi-source Dijkstra over face centroids inside the selection.
+    std::vector<Vec3> centroid(nf);
+    for(index f = 0; f < nf; ++f)
+      centroid[f] = (1. / 3.) * (a_.point[t_.vertex[f][0]] + a_.point[t_.vertex[f][1]] + a_.point[t_.vertex[f][2]]);
+    std::vector<double> dist(nf, infinity());
+    std::vector<index> owner(nf, -1);
+    typedef std::pair<double, index> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+    for(index f = 0; f < nf; ++f)
+      if(top_comp[f] >= 0) dist[f] = 0., owner[f] = top_comp[f], heap.emplace(0., f);
+    std::vector<std::vector<index> > order(nt); // faces of each top by increasing distance
+    while(!heap.empty()) {
+      const Entry e = heap.top();
+      heap.pop();
+      const index f = e.second;
+      if(e.first > dist[f]) continue;
+      order[owner[f]].push_back(f);
+      for(index g : t_.neighbour[f]) {
+        if(g < 0 || !sel[g]) continue;
+        const double d = e.first + norm(centroid[g] - centroid[f]);
+        if(d < dist[g]) dist[g] = d, owner[g] = owner[f], heap.emplace(d, g);
+      }
+    }
+    std::vector<Face_set> prongs;
+    Face_set grown(nf, 0);
+    std::vector<double> fronts;
+    for(index c = 0; c < nt; ++c) {
+      const std::vector<index>& faces = order[c];
+      double boundary = 0.;
+      fronts.clear();
+      std::size_t stop = faces.size();
+      bool met_other = false;
+      for(std::size_t i = 0; i < faces.size(); ++i) {
+        const index f = faces[i];
+        grown[f] = 1;
+        for(int k = 0; k < 3; ++k) {
+          const index g = t_.neighbour[f][k];
+          const double l = norm(a_.point[t_.vertex[f][k]] - a_.point[t_.vertex[f][(k + 1) % 3]]);
+          boundary += (g >= 0 && grown[g]) ? -l : l;
+          if(g >= 0 && sel[g] && owner[g] != c) met_other = true;
+        }
+        fronts.push_back(boundary);
+        if(met_other) { stop = i + 1; break; }
+        if(fronts.size() >= 8) {
+          std::vector<double> sorted(fronts.begin(), fronts.end());
+          std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+          if(boundary > 2. * sorted[sorted.size() / 2]) { stop = i; break; }
+        }
+      }
+      for(index f : faces) grown[f] = 0;
+      std::vector<index> prong(faces.begin(), faces.begin() + long(stop));
+      if(prong.empty()) continue;
+      Index_feature_region r = describe(prong);
+      if(!is_prong(r)) continue;
+      Face_set p(nf, 0);
+      for(index f : prong) p[f] = 1;
+      prongs.push_back(std::move(p));
+    }
+    return prongs;
+  }
+
+  const Mesh_arrays& a_;
+  const Triangle_arrays& t_;
+  Feature_classification_options o_;
+  std::vector<double> area_;
+  double unit_;
+  double min_area_ = 0.;
+  std::vector<double> ratio_, h_;
+  std::vector<char> round_;
+};
+
+} // namespace internal
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
