@@ -177,7 +177,7 @@ inline void check_invariant_radii(const std::vector<double>& radii)
 /// `operator()` writes the largest `kappa` estimate over the radii
 /// (`kappa_max` of the model scaled to the unit length; 0 on a plane).
 ///
-/// Named parameters: `fs_weight` (w, default 0.1), `normal_scale` (default 0),
+/// Named parameters: `fs_weight` (w, default 0.05, the value of the paper's classification figures), `normal_scale` (default 0),
 /// `invariant_radii` (a range of relative radii, default `default_radii()`),
 /// `reference_length`, `number_of_threads` (default 1; 0 = all hardware
 /// threads; the output does not depend on it), `vertex_point_map`.
@@ -250,7 +250,7 @@ private:
       throw Bad_input(Input_problem::invalid_parameter, "number_of_threads must be >= 0, got " + std::to_string(threads));
     if(threads == 0) threads = int((std::max)(1u, std::thread::hardware_concurrency()));
     embedding_ = internal::make_fs_embedding(
-      this->arrays(), this->triangles(), choose_parameter(get_parameter(np, internal_np::fs_weight), 0.1),
+      this->arrays(), this->triangles(), choose_parameter(get_parameter(np, internal_np::fs_weight), 0.05),
       choose_parameter(get_parameter(np, internal_np::normal_scale), 0.),
       choose_parameter(get_parameter(np, internal_np::reference_length), -1.));
     radii_.clear();

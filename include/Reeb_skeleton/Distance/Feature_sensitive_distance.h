@@ -43,7 +43,7 @@ namespace Reeb_skeleton {
 /// on every mesh type for the same vertex numbering.
 ///
 /// Named parameters of the constructor:
-/// - `fs_weight`: `w`, relative to the unit length (default 0.1; the paper
+/// - `fs_weight`: `w`, relative to the unit length (default 0.05; the paper
 ///   uses 0.03 - 0.2, smaller for models with many small features);
 /// - `normal_scale`: `epsilon`, the radius of the normal estimation relative
 ///   to the unit length (default 0: the angle-weighted normal of the
@@ -63,7 +63,7 @@ class Feature_sensitive_distance
 public:
   typedef internal::Mesh_arrays::index index;
 
-  static double default_weight() { return 0.1; }
+  static double default_weight() { return 0.05; }
 
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Feature_sensitive_distance(const TriangleMesh& tm,
