@@ -34,7 +34,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -90,6 +93,7 @@ public:
   }
 
   const Mesh& mesh() const { return mesh_; }
+  const Vector& normal(vertex_descriptor v) const { return normal_[v]; }
   double length(halfedge_descriptor h) const { return length(source(h, mesh_), target(h, mesh_)); }
   double length(vertex_descriptor u, vertex_descriptor v) const
   {
@@ -307,7 +311,11 @@ private:
 ///
 /// Named parameters: `fs_weight` (default 0.05), `normal_scale`,
 /// `reference_length`, CGAL's `number_of_iterations` (default 5) and
-/// `number_of_relaxation_steps` (default 1), `vertex_point_map` (of `tm`).
+/// `number_of_relaxation_steps` (default 1), `vertex_point_map` (of `tm`),
+/// `vertex_normal_map` (a writable vertex property map of `out` that receives
+/// the unit normal of each output vertex, the n of its image (x, W n)).
+/// `out` should be empty: a non-empty one is cleared first, which removes
+/// the property maps of a `Surface_mesh` (including a `vertex_normal_map`).
 /// Closed or open inputs (boundary vertices do not move, boundary edges are
 /// only split).  Throws `Bad_input` on invalid input or parameters.
 template <class TriangleMesh, class OutputMesh, class NamedParameters = parameters::Default_named_parameters>
@@ -331,8 +339,14 @@ void fs_isotropic_remeshing(const TriangleMesh& tm, double target_edge_length, O
   internal::Fs_remesher remesher(a, t, e);
   remesher.run(target_edge_length * e.unit, choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u),
                choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 1u));
-  clear(out);
-  CGAL::copy_face_graph(remesher.mesh(), out);
+  if(num_vertices(out) != 0) clear(out); // (clearing a Surface_mesh drops its property maps)
+  typedef typename boost::graph_traits<OutputMesh>::vertex_descriptor out_vertex;
+  std::vector<std::pair<internal::Fs_remesher::vertex_descriptor, out_vertex> > copies;
+  CGAL::copy_face_graph(remesher.mesh(), out, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copies)));
+  auto normals = get_parameter(np, CGAL::internal_np::vertex_normal_map);
+  if constexpr(!std::is_same<decltype(normals), CGAL::internal_np::Param_not_found>::value) {
+    for(const auto& c : copies) put(normals, c.second, remesher.normal(c.first));
+  }
 }
 
 } // namespace Reeb_skeleton

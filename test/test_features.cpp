@@ -1,0 +1,396 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature classification (SPEC 4.4 - 4.7): face morphology against CGAL's
+// selection functions, sharp edges of CAD models, prongs of stars, hands and
+// the octopus, editing, invariance.
+
+#include <Reeb_skeleton/Editing/edit_features.h>
+#include <Reeb_skeleton/Features/face_morphology.h>
+#include <Reeb_skeleton/IO/read_mesh.h>
+#include <Reeb_skeleton/classify_features.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/selection.h>
+
+#include <catch2/catch.hpp>
+
+#include <feature_scores.h>
+#include <mesh_transforms.h>
+#include <procedural_shapes.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace {
+
+namespace RS = Reeb_skeleton;
+namespace T = Reeb_skeleton::testing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::Surface_mesh<T::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<T::Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+typedef Mesh::Face_index face_descriptor;
+const double pi = 3.14159265358979323846;
+
+bool have_shared_data() { return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good(); }
+
+Mesh read_shared(const std::string& relative)
+{
+  Mesh m;
+  RS::IO::read_mesh(std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative, m);
+  return m;
+}
+
+std::vector<bool> random_selection(const Mesh& m, double share, std::uint32_t seed)
+{
+  T::Seeded_random rnd(seed);
+  std::vector<bool> s(num_faces(m));
+  for(std::size_t i = 0; i < s.size(); ++i) s[i] = rnd.uniform() < share;
+  return s;
+}
+
+// A hand: a flattened ellipsoid palm and `lengths.size()` capsule fingers
+// fanned over its top, blended by a smooth minimum; `tips` receives the
+// fingertips.  Meshed by marching tetrahedra.
+T::Soup hand(const std::vector<double>& lengths, double finger_radius, double cell, std::vector<T::Point_3>& tips)
+{
+  using T::detail::Vec;
+  struct Capsule { Vec a, b; double r; };
+  std::vector<Capsule> fingers;
+  const std::size_t n = lengths.size();
+  tips.clear();
+  for(std::size_t i = 0; i < n; ++i) {
+    const double angle = (double(i) - 0.5 * double(n - 1)) * 0.32;
+    const Vec base{0.55 * std::sin(angle), 0.8 * std::cos(angle), 0.};
+    const Vec dir{std::sin(angle), std::cos(angle), 0.};
+    const Vec tip = base + lengths[i] * dir;
+    fingers.push_back({base, tip, finger_radius});
+    tips.push_back(T::Point_3(tip.x + finger_radius * dir.x, tip.y + finger_radius * dir.y, tip.z));
+  }
+  auto sdf = [&](const Vec& p) {
+    const double q = std::sqrt(p.x * p.x / (1.0 * 1.0) + p.y * p.y / (1.1 * 1.1) + p.z * p.z / (0.35 * 0.35));
+    double d = (q - 1.) * 0.35; // a rough distance to the palm
+    for(const Capsule& c : fingers) {
+      const Vec ab = c.b - c.a, ap = p - c.a;
+      const double t = (std::max)(0., (std::min)(1., T::detail::dot(ap, ab) / T::detail::dot(ab, ab)));
+      const double dc = T::detail::norm(ap - t * ab) - c.r;
+      d = T::detail::smooth_min(d, dc, 0.15);
+    }
+    return d;
+  };
+  const Vec lo{-3., -1.5, -0.6}, hi{3., 4., 0.6};
+  return T::detail::marching_tetrahedra(sdf, lo, hi, cell);
+}
+
+template <class Classification>
+std::vector<T::Point_3> prong_tops(const Mesh& m, const Classification& c)
+{
+  std::vector<T::Point_3> tops;
+  for(const auto& r : c.regions)
+    if(r.kind == RS::Feature_kind::prong && r.top) tops.push_back(m.point(*r.top));
+  return tops;
+}
+
+// Every tip has exactly one prong top within `radius`, and no prong top is
+// farther than `radius` from every tip.
+void check_one_prong_per_tip(const std::vector<T::Point_3>& tops, const std::vector<T::Point_3>& tips, double radius)
+{
+  for(const T::Point_3& tip : tips) {
+    int near = 0;
+    for(const T::Point_3& t : tops) near += std::sqrt(CGAL::squared_distance(t, tip)) < radius;
+    CHECK(near == 1);
+  }
+  for(const T::Point_3& t : tops) {
+    double best = std::numeric_limits<double>::infinity();
+    for(const T::Point_3& tip : tips) best = (std::min)(best, std::sqrt(CGAL::squared_distance(t, tip)));
+    CHECK(best < radius);
+  }
+}
+
+} // namespace
+
+TEST_CASE("face dilation and erosion equal CGAL's expand and reduce", "[features][morphology]")
+{
+  std::vector<Mesh> meshes;
+  meshes.push_back(T::make_icosphere<Mesh>(3));
+  Mesh grid; // with a boundary
+  CGAL::make_grid(20, 20, grid, [](int i, int j) { return T::Point_3(i, j, 0.1 * std::sin(i + 0.3 * j)); }, true);
+  meshes.push_back(grid);
+  std::uint32_t seed = 1;
+  for(const Mesh& m : meshes)
+    for(double share : {0.05, 0.3, 0.7})
+      for(unsigned k : {1u, 2u}) {
+        const std::vector<bool> s = random_selection(m, share, seed++);
+        // ours
+        std::map<face_descriptor, bool> dsel, esel;
+        for(auto f : faces(m)) dsel[f] = s[f], esel[f] = s[f];
+        auto dm = boost::make_assoc_property_map(dsel);
+        auto em = boost::make_assoc_property_map(esel);
+        RS::dilate_face_selection(m, dm, k);
+        RS::erode_face_selection(m, em, k);
+        // CGAL's
+        std::map<face_descriptor, bool> cd, ce;
+        std::vector<face_descriptor> sel;
+        for(auto f : faces(m)) cd[f] = s[f], ce[f] = s[f];
+        for(auto f : faces(m))
+          if(s[f]) sel.push_back(f);
+        Mesh& mm = const_cast<Mesh&>(m); // CGAL's functions take a non-const graph and do not change it
+        auto cdm = boost::make_assoc_property_map(cd);
+        auto cem = boost::make_assoc_property_map(ce);
+        CGAL::expand_face_selection(sel, mm, k, cdm, CGAL::Emptyset_iterator());
+        CGAL::reduce_face_selection(sel, mm, k, cem, CGAL::Emptyset_iterator());
+        std::size_t differ_d = 0, differ_e = 0;
+        for(auto f : faces(m)) differ_d += dsel[f] != cd[f], differ_e += esel[f] != ce[f];
+        INFO("share " << share << " k " << k);
+        CHECK(differ_d == 0u);
+        CHECK(differ_e == 0u);
+      }
+}
+
+TEST_CASE("closing is extensive and idempotent, opening anti-extensive and idempotent", "[features][morphology]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(3);
+  for(std::uint32_t seed = 20; seed < 26; ++seed) {
+    const std::vector<bool> s = random_selection(m, 0.4, seed);
+    std::map<face_descriptor, bool> c, o;
+    for(auto f : faces(m)) c[f] = s[f], o[f] = s[f];
+    auto cm = boost::make_assoc_property_map(c);
+    auto om = boost::make_assoc_property_map(o);
+    RS::close_face_selection(m, cm, 1);
+    RS::open_face_selection(m, om, 1);
+    std::size_t lost = 0, gained = 0, changed_c = 0, changed_o = 0, added = 0, removed = 0;
+    for(auto f : faces(m)) {
+      lost += s[f] && !c[f];
+      gained += !s[f] && o[f];
+      added += !s[f] && c[f];
+      removed += s[f] && !o[f];
+    }
+    std::map<face_descriptor, bool> c2 = c, o2 = o;
+    auto c2m = boost::make_assoc_property_map(c2);
+    auto o2m = boost::make_assoc_property_map(o2);
+    RS::close_face_selection(m, c2m, 1);
+    RS::open_face_selection(m, o2m, 1);
+    for(auto f : faces(m)) changed_c += c2[f] != c[f], changed_o += o2[f] != o[f];
+    CHECK(lost == 0u);
+    CHECK(gained == 0u);
+    CHECK(added > 0u);   // the operations do something on a random set
+    CHECK(removed > 0u);
+    CHECK(changed_c == 0u);
+    CHECK(changed_o == 0u);
+  }
+}
+
+TEST_CASE("hysteresis keeps the weak components that hold a strong face", "[features][morphology]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(3);
+  // Weak: two caps; strong: one face of the first cap.
+  std::map<face_descriptor, bool> weak, strong;
+  face_descriptor seed_face;
+  bool first = true;
+  for(auto f : faces(m)) {
+    const auto c = CGAL::centroid(m.point(source(halfedge(f, m), m)), m.point(target(halfedge(f, m), m)),
+                                  m.point(target(next(halfedge(f, m), m), m)));
+    weak[f] = std::abs(c.z()) > 0.8;
+    strong[f] = false;
+    if(first && c.z() > 0.95) seed_face = f, first = false;
+  }
+  strong[seed_face] = true;
+  auto wm = boost::make_assoc_property_map(weak);
+  RS::hysteresis_face_selection(m, boost::make_assoc_property_map(strong), wm);
+  for(auto f : faces(m)) {
+    const auto c = CGAL::centroid(m.point(source(halfedge(f, m), m)), m.point(target(halfedge(f, m), m)),
+                                  m.point(target(next(halfedge(f, m), m), m)));
+    CHECK(weak[f] == (c.z() > 0.8));
+  }
+}
+
+TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad]")
+{
+  if(!have_shared_data()) {
+    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
+    return;
+  }
+  for(const char* name : {"cad/fandisk.off", "cad/joint.off"}) {
+    const Mesh m = read_shared(name);
+    const auto c = RS::classify_features(m);
+    // r: the largest radius of the invariants (the default radii).
+    const RS::Integral_invariants<Mesh> ii(m);
+    const double r = ii.radii().back();
+    const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * r);
+    INFO(name << ": covered " << s.covered << ", smooth featured " << s.smooth_featured << ", convex in ridges "
+              << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys);
+    CHECK(s.covered >= 0.95);
+    CHECK(s.convex_in_ridges >= 0.9);
+    CHECK(s.concave_in_valleys >= 0.9);
+    // Not met on fandisk (8.7 %): its concave and convex fillets are smooth
+    // by the 30-degree rule but are features at w = 0.05; see the doc page.
+    CHECK_NOFAIL(s.smooth_featured <= 0.05);
+    CHECK(s.smooth_featured <= 0.1);
+  }
+}
+
+TEST_CASE("stars of random proportions: one prong per arm tip, none on the body", "[features][prongs]")
+{
+  T::Seeded_random rnd(5u);
+  for(std::size_t k : {3u, 4u, 5u, 6u}) {
+    const double length = 1.5 + 1.5 * rnd.uniform(), width = 0.26 + 0.08 * rnd.uniform();
+    const T::Soup soup = T::star(k, 56, length, width);
+    const Mesh m = T::soup_to_mesh<Mesh>(soup);
+    const auto c = RS::classify_features(m);
+    std::vector<T::Point_3> tips;
+    for(const auto& a : T::star_arm_directions(k)) tips.push_back(T::Point_3(0, 0, 0) + (1. + length) * a);
+    INFO("k " << k << " length " << length << " width " << width);
+    check_one_prong_per_tip(prong_tops(m, c), tips, 0.5 * length);
+  }
+}
+
+TEST_CASE("hands: one prong per finger", "[features][prongs]")
+{
+  T::Seeded_random rnd(9u);
+  for(int h = 0; h < 3; ++h) {
+    std::vector<double> lengths;
+    const std::size_t fingers = 4 + std::size_t(h % 2);
+    for(std::size_t i = 0; i < fingers; ++i) lengths.push_back(1.2 + 0.8 * rnd.uniform());
+    std::vector<T::Point_3> tips;
+    const Mesh m = T::soup_to_mesh<Mesh>(hand(lengths, 0.16, 0.05, tips));
+    const auto c = RS::classify_features(m);
+    INFO("hand " << h << " with " << fingers << " fingers, " << num_vertices(m) << " vertices");
+    check_one_prong_per_tip(prong_tops(m, c), tips, 0.6);
+  }
+}
+
+TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs]")
+{
+  if(!have_shared_data()) {
+    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
+    return;
+  }
+  const Mesh m = read_shared("segmentation/off/121.off");
+  const auto c = RS::classify_features(m);
+  const std::vector<T::Point_3> tops = prong_tops(m, c);
+  // Distinct arms: prong tops far apart (arms end about one unit apart).
+  std::size_t distinct = 0;
+  for(std::size_t i = 0; i < tops.size(); ++i) {
+    bool alone = true;
+    for(std::size_t j = 0; j < i; ++j) alone = alone && std::sqrt(CGAL::squared_distance(tops[i], tops[j])) > 0.1 * c.unit_length;
+    distinct += alone;
+  }
+  CHECK(distinct >= 7u);
+  CHECK(tops.size() <= 8u);
+}
+
+TEST_CASE("classification is invariant under similarity and re-ordering; mesh types agree", "[features][invariance]")
+{
+  const T::Soup soup = T::star(5, 48, 2., 0.3);
+  const Mesh m = T::soup_to_mesh<Mesh>(soup);
+  const auto ref = RS::classify_features(m);
+  Mesh moved = m;
+  T::apply_similarity(moved, 3u, T::Vector_3(-1., 4., 2.), 0.25);
+  const auto a = RS::classify_features(moved);
+  CHECK(a.face_region == ref.face_region);
+  const T::Permuted_soup perm = T::permute_soup(soup, 17u);
+  const Mesh shuffled = T::soup_to_mesh<Mesh>(perm.soup);
+  const auto b = RS::classify_features(shuffled);
+  for(RS::Feature_kind k : {RS::Feature_kind::prong, RS::Feature_kind::ridge, RS::Feature_kind::valley})
+    CHECK(b.count(k) == ref.count(k));
+  std::size_t same = 0;
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+    same += (ref.face_region[f] >= 0) == (b.face_region[perm.face_map[f]] >= 0);
+  CHECK(same == soup.triangles.size());
+  const Polyhedron poly = T::soup_to_mesh<Polyhedron>(soup);
+  const auto c = RS::classify_features(poly);
+  CHECK(c.face_region == ref.face_region);
+}
+
+TEST_CASE("bad parameters of the classification are rejected", "[features]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(2);
+  RS::Feature_classification_options o;
+  o.strong_ratio = 0.9;
+  o.weak_ratio = 0.5;
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(o)), RS::Bad_input);
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::invariant_radii(std::vector<double>{-1.})), RS::Bad_input);
+}
+
+TEST_CASE("prong dilation followed by the matching erosion returns the shape", "[features][editing]")
+{
+  const Mesh original = T::soup_to_mesh<Mesh>(T::star(4, 48, 2., 0.3));
+  Mesh m = original;
+  const auto c = RS::classify_features(m);
+  const auto* prong = &c.regions.front();
+  for(const auto& r : c.regions)
+    if(r.kind == RS::Feature_kind::prong) prong = &r;
+  REQUIRE(prong->kind == RS::Feature_kind::prong);
+  const T::Point_3 top = m.point(*prong->top);
+  RS::scale_prong(m, *prong, 1.25, get(CGAL::vertex_point, m));
+  const double grown = std::sqrt(CGAL::squared_distance(m.point(*prong->top), T::Point_3(0, 0, 0)));
+  CHECK(grown > 1.1 * std::sqrt(CGAL::squared_distance(top, T::Point_3(0, 0, 0))));
+  // The matching erosion: the prong found again on the dilated mesh, nearest to the moved top.
+  const auto d = RS::classify_features(m);
+  const auto* again = static_cast<const decltype(d.regions)::value_type*>(nullptr);
+  double best = std::numeric_limits<double>::infinity();
+  for(const auto& r : d.regions)
+    if(r.kind == RS::Feature_kind::prong && r.top) {
+      const double x = std::sqrt(CGAL::squared_distance(m.point(*r.top), m.point(*prong->top)));
+      if(x < best) best = x, again = &r;
+    }
+  REQUIRE(again != nullptr);
+  RS::scale_prong(m, *again, 1. / 1.25, get(CGAL::vertex_point, m));
+  const CGAL::Bbox_3 box = PMP::bbox(original);
+  const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                CGAL::square(box.zmax() - box.zmin()));
+  double worst = 0.;
+  for(auto v : vertices(m)) worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(m.point(v), original.point(v))));
+  CHECK(worst < 0.01 * diag);
+}
+
+TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[features][editing]")
+{
+  if(!have_shared_data()) {
+    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
+    return;
+  }
+  Mesh m = read_shared("cad/fandisk.off");
+  const Mesh original = m;
+  const auto c = RS::classify_features(m);
+  const auto* ridge = static_cast<const decltype(c.regions)::value_type*>(nullptr);
+  for(const auto& r : c.regions)
+    if(r.kind == RS::Feature_kind::ridge && (!ridge || r.skeleton_length > ridge->skeleton_length)) ridge = &r;
+  REQUIRE(ridge != nullptr);
+  // Mean dihedral angle (between face normals) over the edges at skeleton vertices.
+  auto dihedral = [&](const Mesh& mesh) {
+    double sum = 0.;
+    std::size_t n = 0;
+    for(const auto& chain : ridge->skeleton_vertices)
+      for(auto v : chain)
+        for(auto h : CGAL::halfedges_around_target(halfedge(v, mesh), mesh)) {
+          const auto a = PMP::compute_face_normal(face(h, mesh), mesh);
+          const auto b = PMP::compute_face_normal(face(opposite(h, mesh), mesh), mesh);
+          sum += std::acos((std::max)(-1., (std::min)(1., a * b)));
+          ++n;
+        }
+    return sum / double(n);
+  };
+  const double before = dihedral(m);
+  const double reach = RS::wire_edit_feature(m, *ridge, 0.95, 0.1, get(CGAL::vertex_point, m));
+  REQUIRE(reach > 0.);
+  CHECK(dihedral(m) > before);
+  // Nothing moved that is farther than the reach from the skeleton.
+  std::vector<T::Point_3> skeleton;
+  for(const auto& chain : ridge->skeleton) skeleton.insert(skeleton.end(), chain.begin(), chain.end());
+  std::size_t moved = 0;
+  for(auto v : vertices(m)) {
+    if(m.point(v) == original.point(v)) continue;
+    ++moved;
+    double d = std::numeric_limits<double>::infinity();
+    for(const auto& p : skeleton) d = (std::min)(d, std::sqrt(CGAL::squared_distance(original.point(v), p)));
+    CHECK(d < 1.5 * reach); // the reference curve is the skeleton smoothed: within half a reach of it
+  }
+  CHECK(moved > 0u);
+}

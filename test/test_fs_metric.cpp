@@ -1,0 +1,310 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The feature-sensitive metric (SPEC 4.1): fast-marching distances, integral
+// invariants against analytic shapes, invariance, and fs isotropic remeshing.
+
+#include <Reeb_skeleton/Curvature/Integral_invariants.h>
+#include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
+#include <Reeb_skeleton/Distance/Feature_sensitive_distance.h>
+#include <Reeb_skeleton/IO/read_mesh.h>
+#include <Reeb_skeleton/Remeshing/fs_isotropic_remeshing.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+
+#include <catch2/catch.hpp>
+
+#include <mesh_transforms.h>
+#include <procedural_shapes.h>
+
+#include <cmath>
+#include <fstream>
+#include <vector>
+
+namespace {
+
+namespace RS = Reeb_skeleton;
+namespace T = Reeb_skeleton::testing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::Surface_mesh<T::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<T::Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+const double pi = 3.14159265358979323846;
+
+bool have_shared_data() { return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good(); }
+
+double mean(const std::vector<double>& v)
+{
+  double s = 0.;
+  for(double x : v) s += x;
+  return v.empty() ? 0. : s / double(v.size());
+}
+
+// Ramanujan's second approximation of an ellipse's perimeter (error ~ h^5).
+double ellipse_perimeter(double a, double b)
+{
+  const double h = (a - b) * (a - b) / ((a + b) * (a + b));
+  return pi * (a + b) * (1. + 3. * h / (10. + std::sqrt(4. - 3. * h)));
+}
+
+} // namespace
+
+TEST_CASE("fs fast marching: w = 0 is a geodesic distance, closer than edge Dijkstra", "[fs_metric]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(4); // unit sphere, 2562 vertices
+  RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(0.));
+  RS::Edge_dijkstra_distance<Mesh> dijkstra(m);
+  std::vector<double> a, b;
+  fs.distances({0}, a);
+  dijkstra.distances({0}, b);
+  double fmm = 0., edges = 0.;
+  for(std::size_t v = 0; v < a.size(); ++v) {
+    const double c = RS::internal::dot(fs.arrays().point[0], fs.arrays().point[v]);
+    const double exact = std::acos((std::max)(-1., (std::min)(1., c)));
+    fmm = (std::max)(fmm, std::abs(a[v] - exact));
+    edges = (std::max)(edges, std::abs(b[v] - exact));
+  }
+  CHECK(fmm < 0.015 * pi);   // measured 0.5 % of the largest distance
+  CHECK(fmm < edges / 4.);   // edge paths: 6 %
+  CHECK(a[0] == 0.);
+}
+
+TEST_CASE("fs distance on a sphere of radius R scales by sqrt(1 + W^2 / R^2)", "[fs_metric]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(4);
+  for(double w : {0.1, 0.3}) {
+    RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(w));
+    REQUIRE(fs.unit_length() == Approx(2.).epsilon(1e-9)); // the ball about the centroid
+    std::vector<double> d;
+    fs.distances({0}, d);
+    double far = 0.;
+    for(double x : d) far = (std::max)(far, x);
+    const double W = w * 2.;
+    CHECK(far == Approx(pi * std::sqrt(1. + W * W)).epsilon(0.015));
+  }
+}
+
+TEST_CASE("fs distance: multi-source is the minimum of single sources, components apart", "[fs_metric]")
+{
+  T::Soup two = T::icosphere(3);
+  T::Soup other = T::icosphere(3);
+  const std::size_t n = two.points.size();
+  for(auto p : other.points) two.points.push_back(T::Point_3(p.x() + 5., p.y(), p.z()));
+  for(auto t : other.triangles) two.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
+  const Mesh m = T::soup_to_mesh<Mesh>(two);
+  RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(0.2));
+  std::vector<double> a, b, both;
+  fs.distances({3}, a);
+  fs.distances({40}, b);
+  fs.distances({3, 40}, both);
+  for(std::size_t v = 0; v < n; ++v) CHECK(both[v] == Approx((std::min)(a[v], b[v])).margin(1e-12));
+  for(std::size_t v = n; v < both.size(); ++v) CHECK(std::isinf(both[v])); // no source in that component
+  std::vector<double> bounded;
+  fs.distances({3}, bounded, 0.5);
+  for(std::size_t v = 0; v < n; ++v) CHECK((a[v] <= 0.5 ? bounded[v] == a[v] : std::isinf(bounded[v])));
+  CHECK_THROWS_AS(RS::Feature_sensitive_distance<Mesh>(m, RS::parameters::fs_weight(-1.)), RS::Bad_input);
+}
+
+TEST_CASE("integral invariants on a sphere: d_min / r and f_com", "[fs_metric][invariants]")
+{
+  // Radius 1, unit length 2: in model units R = 1/2; radii of 3 to 5 mean edges.
+  const Mesh m = T::make_icosphere<Mesh>(5);
+  for(double w : {0.05, 0.2, 0.4}) {
+    RS::Integral_invariants<Mesh> ii(m, RS::parameters::fs_weight(w).invariant_radii(std::vector<double>{0.06, 0.1}));
+    const double R = 0.5;
+    for(std::size_t k = 0; k < 2; ++k) {
+      std::vector<double> ratio, fcom;
+      for(const auto& s : ii.samples()[k]) ratio.push_back(s.distance_ratio), fcom.push_back(s.compactness);
+      INFO("w " << w << " radius " << ii.radii()[k]);
+      for(double x : ratio) CHECK(x == Approx(1. / std::sqrt(1. + w * w / (R * R))).epsilon(0.03));
+      for(double x : fcom) CHECK(x == Approx(1. / (4. * pi)).epsilon(0.03));
+    }
+    // kappa inverts d_min: the sphere's curvature, 2 per unit length (radius
+    // 1/2), within 25 % where w kappa is not small (for w = 0.05, d_min / r
+    // is 0.995 and 1 % of error in it doubles kappa).
+    if(w >= 0.2)
+      for(const auto& s : ii.samples()[1]) CHECK(s.kappa == Approx(2.).epsilon(0.25));
+    // The Euclidean disks' mean curvature: convex, 2 per unit length.
+    for(const auto& s : ii.samples()[1]) CHECK(s.mean_curvature == Approx(2.).epsilon(0.1));
+  }
+}
+
+TEST_CASE("integral invariants on a cylinder: f_com of the fs ellipse", "[fs_metric][invariants]")
+{
+  // Capsule of radius 1 and straight length 8: unit length 10.  The fs disk
+  // of radius r is an ellipse of semi-axes r (along the axis) and
+  // r / sqrt(1 + W^2) around (W = 10 w).
+  const Mesh m = T::soup_to_mesh<Mesh>(T::capsule(8., 1., 64));
+  for(double w : {0.05, 0.1}) {
+    RS::Integral_invariants<Mesh> ii(m, RS::parameters::fs_weight(w).invariant_radii(std::vector<double>{0.03, 0.04}));
+    const double W = 10. * w;
+    for(std::size_t k = 0; k < 2; ++k) {
+      const double r = ii.radii()[k], a = r, b = r / std::sqrt(1. + W * W);
+      const double expected = pi * a * b / (ellipse_perimeter(a, b) * ellipse_perimeter(a, b));
+      std::size_t i = 0, checked = 0;
+      for(auto v : vertices(m)) {
+        if(std::abs(m.point(v).z()) < 2.) {
+          INFO("w " << w << " r " << r << " vertex " << i);
+          CHECK(ii.samples()[k][i].compactness == Approx(expected).epsilon(0.05));
+          ++checked;
+        }
+        ++i;
+      }
+      CHECK(checked > 500);
+    }
+  }
+}
+
+TEST_CASE("integral invariants: invariant under rigid motion, scale, re-ordering; mesh types agree", "[fs_metric][invariants]")
+{
+  const T::Soup soup = T::star(4, 40);
+  const Mesh m = T::soup_to_mesh<Mesh>(soup);
+  const auto p = RS::parameters::fs_weight(0.1);
+  const RS::Integral_invariants<Mesh> ref(m, p);
+
+  Mesh moved = m;
+  T::apply_similarity(moved, 7u, T::Vector_3(3., -2., 1.), 4.);
+  const RS::Integral_invariants<Mesh> a(moved, p);
+  const T::Permuted_soup perm = T::permute_soup(soup, 11u);
+  const Mesh shuffled = T::soup_to_mesh<Mesh>(perm.soup);
+  const RS::Integral_invariants<Mesh> b(shuffled, p);
+  const Polyhedron poly = T::soup_to_mesh<Polyhedron>(soup);
+  const RS::Integral_invariants<Polyhedron> c(poly, p);
+  for(std::size_t k = 0; k < ref.samples().size(); ++k)
+    for(std::size_t v = 0; v < soup.points.size(); ++v) {
+      const auto& s = ref.samples()[k][v];
+      CHECK(a.samples()[k][v].distance_ratio == Approx(s.distance_ratio).margin(1e-6));
+      CHECK(a.samples()[k][v].compactness == Approx(s.compactness).margin(1e-6));
+      CHECK(b.samples()[k][perm.vertex_map[v]].distance_ratio == Approx(s.distance_ratio).margin(1e-6));
+      CHECK(b.samples()[k][perm.vertex_map[v]].compactness == Approx(s.compactness).margin(1e-6));
+      CHECK(c.samples()[k][v].distance_ratio == s.distance_ratio); // identical arrays: bit-identical
+      CHECK(c.samples()[k][v].compactness == s.compactness);
+    }
+}
+
+namespace {
+
+struct Remesh_report
+{
+  std::size_t vertices = 0;
+  bool closed = false, valid = false, self_intersects = true;
+  double hausdorff = 1.;         // relative to the bounding-box diagonal of the input
+  double good_angles = 0.;       // share of triangles whose smallest R^6 angle is >= 25 degrees
+  double density_ratio = 0.;     // vertices per area near sharp edges / on flat parts
+};
+
+// Vertices closer than `band` to a sharp input edge (dihedral > 30 degrees)
+// versus those farther than `4 band`, per unit of output area.
+Remesh_report remesh_report(const Mesh& in, double w, double target_length, double band)
+{
+  Mesh out;
+  auto normal = out.add_property_map<Mesh::Vertex_index, T::Vector_3>("v:n").first;
+  RS::fs_isotropic_remeshing(in, target_length, out, RS::parameters::fs_weight(w).vertex_normal_map(normal));
+  normal = out.property_map<Mesh::Vertex_index, T::Vector_3>("v:n").first;
+  Remesh_report r;
+  r.vertices = num_vertices(out);
+  r.closed = CGAL::is_closed(out);
+  r.valid = out.is_valid() && CGAL::is_triangle_mesh(out);
+  r.self_intersects = PMP::does_self_intersect(out);
+  const CGAL::Bbox_3 box = PMP::bbox(in);
+  const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                CGAL::square(box.zmax() - box.zmin()));
+  const double h1 = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
+    out, in, PMP::parameters::number_of_points_per_area_unit(4000. / PMP::area(out)));
+  const double h2 = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
+    in, out, PMP::parameters::number_of_points_per_area_unit(4000. / PMP::area(in)));
+  r.hausdorff = (std::max)(h1, h2) / diag;
+
+  const double unit = RS::internal::centroid_ball_diameter(RS::internal::make_mesh_arrays(in),
+                                                           RS::internal::make_triangle_arrays(RS::internal::make_mesh_arrays(in)));
+  const double W = w * unit;
+  std::size_t good = 0;
+  for(auto f : faces(out)) {
+    std::array<std::array<double, 6>, 3> x;
+    int i = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, out), out)) {
+      const auto& p = out.point(v);
+      const auto& n = normal[v];
+      x[i++] = {{p.x(), p.y(), p.z(), W * n.x(), W * n.y(), W * n.z()}};
+    }
+    double smallest = pi;
+    for(int k = 0; k < 3; ++k) {
+      double d1 = 0., d2 = 0., d12 = 0.;
+      for(int c = 0; c < 6; ++c) {
+        const double a = x[(k + 1) % 3][c] - x[k][c], b = x[(k + 2) % 3][c] - x[k][c];
+        d1 += a * a, d2 += b * b, d12 += a * b;
+      }
+      smallest = (std::min)(smallest, std::acos((std::max)(-1., (std::min)(1., d12 / std::sqrt(d1 * d2)))));
+    }
+    good += smallest >= 25. * pi / 180.;
+  }
+  r.good_angles = double(good) / double(num_faces(out));
+
+  // Sharp-edge segments of the input, then each output vertex's distance to them.
+  std::vector<T::Kernel::Segment_3> sharp;
+  for(auto e : edges(in)) {
+    const auto h = halfedge(e, in);
+    const auto n1 = PMP::compute_face_normal(face(h, in), in), n2 = PMP::compute_face_normal(face(opposite(h, in), in), in);
+    if(n1 * n2 < std::cos(30. * pi / 180.)) sharp.emplace_back(in.point(source(h, in)), in.point(target(h, in)));
+  }
+  double near_area = 0., far_area = 0., near_count = 0., far_count = 0.;
+  std::vector<double> vertex_area(num_vertices(out), 0.);
+  for(auto f : faces(out)) {
+    const auto h = halfedge(f, out);
+    const double a = PMP::face_area(f, out) / 3.;
+    for(auto v : CGAL::vertices_around_face(h, out)) vertex_area[v] += a;
+  }
+  for(auto v : vertices(out)) {
+    double d = std::numeric_limits<double>::infinity();
+    for(const auto& s : sharp) d = (std::min)(d, std::sqrt(CGAL::squared_distance(out.point(v), s)));
+    if(d < band) near_area += vertex_area[v], near_count += 1.;
+    else if(d > 4. * band) far_area += vertex_area[v], far_count += 1.;
+  }
+  r.density_ratio = (near_count / near_area) / (far_count / far_area);
+  return r;
+}
+
+} // namespace
+
+TEST_CASE("fs isotropic remeshing of fandisk", "[fs_metric][remeshing]")
+{
+  if(!have_shared_data()) {
+    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
+    return;
+  }
+  Mesh in;
+  RS::IO::read_mesh(std::string(REEB_SKELETON_SHARED_DIR) + "/cad/fandisk.off", in);
+  const double band = 0.1; // a mean input edge of fandisk (unit length 7.66)
+  const Remesh_report fs = remesh_report(in, 0.05, 0.015, band);
+  CHECK(fs.closed);
+  CHECK(fs.valid);
+  CHECK_FALSE(fs.self_intersects);
+  CHECK(fs.hausdorff < 0.005);
+  CHECK(fs.good_angles >= 0.95);
+  CHECK(fs.density_ratio >= 2.);
+  const Remesh_report flat = remesh_report(in, 0., 0.015, band);
+  CHECK(flat.closed);
+  CHECK_FALSE(flat.self_intersects);
+  // Without feature sensitivity, sharp edges are cut by flips and relaxation:
+  // 0.59 % of the diagonal measured (the fs run keeps within 0.5 %).
+  CHECK(flat.hausdorff < 0.01);
+  CHECK(flat.density_ratio == Approx(1.).margin(0.2));
+  CHECK(flat.good_angles >= 0.95);
+}
+
+TEST_CASE("fs isotropic remeshing: a sphere stays a closed sphere; bad lengths are rejected", "[fs_metric][remeshing]")
+{
+  const Mesh m = T::make_icosphere<Mesh>(3);
+  Polyhedron out;
+  RS::fs_isotropic_remeshing(m, 0.04, out, RS::parameters::fs_weight(0.1));
+  CHECK(CGAL::is_closed(out));
+  CHECK(CGAL::is_triangle_mesh(out));
+  CHECK(std::size_t(num_vertices(out) - num_edges(out) + num_faces(out)) == 2u); // still genus 0
+  for(auto v : vertices(out)) CHECK(std::sqrt(CGAL::squared_distance(v->point(), T::Point_3(0, 0, 0))) == Approx(1.).epsilon(0.01));
+  Mesh bad;
+  CHECK_THROWS_AS(RS::fs_isotropic_remeshing(m, 0., bad), RS::Bad_input);
+}
