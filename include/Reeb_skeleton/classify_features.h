@@ -63,6 +63,7 @@ struct Feature_classification
   /// Per vertex (by vertex index): the feature response min over radii of `d_min / r`.
   std::vector<double> response;
   double unit_length = 1.;                     ///< the unit the relative parameters refer to
+  std::vector<double> radii;                   ///< the fs radii of the invariants (input units)
   std::vector<std::pair<std::string, double> > timings; ///< seconds per stage
 
   std::size_t count(Feature_kind k) const
@@ -116,6 +117,7 @@ auto classify_features(const TriangleMesh& tm, const NamedParameters& np = param
   const internal::Mesh_arrays& a = invariants.arrays();
   const internal::Triangle_arrays& t = invariants.triangles();
   result.unit_length = invariants.embedding().unit;
+  result.radii = invariants.radii();
   const internal::Feature_classifier classifier(a, t, invariants.samples(), result.unit_length, options);
   const internal::Index_classification c = classifier.run();
   timer.done("regions and classification");

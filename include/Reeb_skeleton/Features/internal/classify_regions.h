@@ -308,19 +308,19 @@ private:
   }
 
   /// Prongs at several scales.  The scale is the distance from a top (a
-  /// component of round, strongly featured vertices, R1 and R3): every top
-  /// grows over the feature faces in order of distance (all tops at once, so
-  /// each face goes to its nearest top), and a prong is the largest grown
-  /// set before its front widens to more than twice its median length so
-  /// far (it reaches the body it stands on) or it meets another top's faces;
-  /// it is kept if it passes the prong test (one loop, A > l_b^2 / 2 pi).
-  /// The feature faces are those of the loosest scale of `prong_scales`.
+  /// component of faces whose vertices are round and strongly featured, R1
+  /// and R3): each top grows over the feature faces in order of distance,
+  /// and its prong is the grown set of largest A / l_b^2 before the front
+  /// widens to more than twice its median length so far (it reaches the
+  /// body the prong stands on).  A grown set is kept if it passes the prong test (one loop,
+  /// A > l_b^2 / 2 pi) and overlaps no larger prong; several tops on one
+  /// limb (noise makes parts of a tube look round) give one prong.  The
+  /// feature faces are those of the loosest scale of `prong_scales`.
   std::vector<Face_set> multiscale_prongs() const
   {
     const double loosest = *std::max_element(o_.prong_scales.begin(), o_.prong_scales.end());
     const Face_set sel = feature_faces(o_.weak_ratio * loosest);
     const index nf = t_.number_of_faces();
-    // Tops: faces of the selection with three top vertices, in components.
     Face_set top(nf, 0);
     for(index f = 0; f < nf; ++f) {
       bool all = sel[f];
@@ -329,62 +329,85 @@ private:
     }
     std::vector<index> top_comp;
     const index nt = face_components(t_, top, 1, top_comp);
-    // Multi-source Dijkstra over face centroids inside the selection.
+    std::vector<std::vector<index> > tops(nt);
+    for(index f = 0; f < nf; ++f)
+      if(top_comp[f] >= 0) tops[top_comp[f]].push_back(f);
     std::vector<Vec3> centroid(nf);
     for(index f = 0; f < nf; ++f)
       centroid[f] = (1. / 3.) * (a_.point[t_.vertex[f][0]] + a_.point[t_.vertex[f][1]] + a_.point[t_.vertex[f][2]]);
+
+    std::vector<std::vector<index> > candidates;
     std::vector<double> dist(nf, infinity());
-    std::vector<index> owner(nf, -1);
-    typedef std::pair<double, index> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
-    for(index f = 0; f < nf; ++f)
-      if(top_comp[f] >= 0) dist[f] = 0., owner[f] = top_comp[f], heap.emplace(0., f);
-    std::vector<std::vector<index> > order(nt); // faces of each top by increasing distance
-    while(!heap.empty()) {
-      const Entry e = heap.top();
-      heap.pop();
-      const index f = e.second;
-      if(e.first > dist[f]) continue;
-      order[owner[f]].push_back(f);
-      for(index g : t_.neighbour[f]) {
-        if(g < 0 || !sel[g]) continue;
-        const double d = e.first + norm(centroid[g] - centroid[f]);
-        if(d < dist[g]) dist[g] = d, owner[g] = owner[f], heap.emplace(d, g);
-      }
-    }
-    std::vector<Face_set> prongs;
     Face_set grown(nf, 0);
-    std::vector<double> fronts;
+    typedef std::pair<double, index> Entry;
     for(index c = 0; c < nt; ++c) {
-      const std::vector<index>& faces = order[c];
-      double boundary = 0.;
-      fronts.clear();
-      std::size_t stop = faces.size();
-      bool met_other = false;
-      for(std::size_t i = 0; i < faces.size(); ++i) {
-        const index f = faces[i];
+      std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+      std::vector<index> touched, order;
+      // One seed, the top's most curved face: growing from all the top's
+      // faces at once would add them in index order, not as a growing disk.
+      index seed = tops[c].front();
+      double seed_h = -infinity();
+      for(index f : tops[c]) {
+        const double h = h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]];
+        if(h > seed_h) seed_h = h, seed = f;
+      }
+      dist[seed] = 0., heap.emplace(0., seed), touched.push_back(seed);
+      double boundary = 0., area = 0., best = 0.;
+      std::vector<double> fronts;
+      std::size_t stop = 0;
+      bool widened = false;
+      while(!heap.empty() && !widened) {
+        const Entry e = heap.top();
+        heap.pop();
+        const index f = e.second;
+        if(e.first > dist[f] || grown[f]) continue;
         grown[f] = 1;
+        order.push_back(f);
         for(int k = 0; k < 3; ++k) {
           const index g = t_.neighbour[f][k];
           const double l = norm(a_.point[t_.vertex[f][k]] - a_.point[t_.vertex[f][(k + 1) % 3]]);
           boundary += (g >= 0 && grown[g]) ? -l : l;
-          if(g >= 0 && sel[g] && owner[g] != c) met_other = true;
+          if(g < 0 || !sel[g] || grown[g]) continue;
+          const double d = e.first + norm(centroid[g] - centroid[f]);
+          if(d < dist[g]) {
+            if(!std::isfinite(dist[g])) touched.push_back(g);
+            dist[g] = d, heap.emplace(d, g);
+          }
         }
+        area += area_[f];
         fronts.push_back(boundary);
-        if(met_other) { stop = i + 1; break; }
-        if(fronts.size() >= 8) {
-          std::vector<double> sorted(fronts.begin(), fronts.end());
+        if(fronts.size() >= 64) { // (a young front is ragged: no test before)
+          std::vector<double> sorted(fronts);
           std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-          if(boundary > 2. * sorted[sorted.size() / 2]) { stop = i; break; }
+          if(boundary > 2. * sorted[sorted.size() / 2]) widened = true;
         }
+        // The most prong-like prefix: largest A / l_b^2 (grows along a limb, drops at its base).
+        if(!widened && boundary > 0. && area / (boundary * boundary) > best)
+          best = area / (boundary * boundary), stop = order.size();
+        // Eight times past the best prefix: give up, this is a body, not a
+        // limb; it bounds the cost of the tops on flat parts.
+        if(order.size() >= 1024 && order.size() > 8 * stop) break;
       }
-      for(index f : faces) grown[f] = 0;
-      std::vector<index> prong(faces.begin(), faces.begin() + long(stop));
-      if(prong.empty()) continue;
-      Index_feature_region r = describe(prong);
-      if(!is_prong(r)) continue;
+      for(index f : touched) dist[f] = infinity(), grown[f] = 0;
+      order.resize(stop);
+      if(order.empty()) continue;
+      // The area test first: it needs no region shape (most candidates fail it).
+      if(!(best * 2. * pi > o_.prong_area_factor)) continue; // A / l_b^2 at `stop` is `best`
+      if(!is_prong(describe(order))) continue;
+      candidates.push_back(std::move(order));
+    }
+    // Largest first; a candidate overlapping an accepted prong is dropped.
+    std::sort(candidates.begin(), candidates.end(), [](const std::vector<index>& x, const std::vector<index>& y) {
+      return x.size() != y.size() ? x.size() > y.size() : x < y;
+    });
+    std::vector<Face_set> prongs;
+    Face_set taken(nf, 0);
+    for(const auto& cand : candidates) {
+      bool overlaps = false;
+      for(index f : cand) overlaps = overlaps || taken[f];
+      if(overlaps) continue;
       Face_set p(nf, 0);
-      for(index f : prong) p[f] = 1;
+      for(index f : cand) p[f] = 1, taken[f] = 1;
       prongs.push_back(std::move(p));
     }
     return prongs;
