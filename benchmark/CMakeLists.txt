@@ -38,3 +38,5 @@ reeb_skeleton_add_benchmark(constriction_table constriction_table.cpp)
 # Every composition of feature points x distance x graph builder, with the
 # stability of the counts under a rigid motion (JSON lines and two tables).
 reeb_skeleton_add_benchmark(variant_benchmark variant_benchmark.cpp)
+# Feature classification (paper 003) with CGAL's jet fitting and isotropic remeshing as peers.
+reeb_skeleton_add_benchmark(feature_benchmark feature_benchmark.cpp)
