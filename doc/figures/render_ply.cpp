@@ -3,10 +3,11 @@
 //
 // Renders an ASCII PLY mesh with per-face or per-vertex colours to a PNG:
 // orthographic view, flat Lambert shading, z-buffer, 2x supersampling.
-// Used to make the pictures of doc/feature_classification.md; it needs no
-// library (the PNG is written with uncompressed deflate blocks).
+// Used to make the pictures of doc/feature_classification.md; it needs only
+// zlib (Debian's zlib1g-dev) for the PNG's deflate stream.
 //
 //   render_ply IN.ply OUT.png [yaw_degrees pitch_degrees [size]]
+//   (build: c++ -O2 -std=c++17 render_ply.cpp -lz -o render_ply)
 
 #include <algorithm>
 #include <array>
@@ -18,6 +19,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <zlib.h>
 
 namespace {
 
@@ -126,17 +129,10 @@ void write_png(const std::string& name, int w, int h, const std::vector<unsigned
     raw.push_back(0);
     raw.insert(raw.end(), rgb.begin() + std::ptrdiff_t(3 * w * y), rgb.begin() + std::ptrdiff_t(3 * w * (y + 1)));
   }
-  std::vector<unsigned char> z{0x78, 0x01};
-  std::uint32_t a = 1, b = 0;
-  for(unsigned char x : raw) a = (a + x) % 65521u, b = (b + a) % 65521u;
-  for(std::size_t i = 0; i < raw.size(); i += 65535) {
-    const std::size_t n = std::min<std::size_t>(65535, raw.size() - i);
-    z.push_back(i + n == raw.size() ? 1 : 0);
-    z.push_back((unsigned char)(n & 255)), z.push_back((unsigned char)(n >> 8));
-    z.push_back((unsigned char)(~n & 255)), z.push_back((unsigned char)((~n >> 8) & 255));
-    z.insert(z.end(), raw.begin() + std::ptrdiff_t(i), raw.begin() + std::ptrdiff_t(i + n));
-  }
-  put32(z, (b << 16) | a);
+  uLongf size = compressBound(uLong(raw.size()));
+  std::vector<unsigned char> z(size);
+  compress2(z.data(), &size, raw.data(), uLong(raw.size()), 9);
+  z.resize(size);
   std::ofstream out(name, std::ios::binary);
   const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
   out.write((const char*)sig, 8);
