@@ -59,8 +59,8 @@ TEST_CASE("fs fast marching: w = 0 is a geodesic distance, closer than edge Dijk
   RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(0.));
   RS::Edge_dijkstra_distance<Mesh> dijkstra(m);
   std::vector<double> a, b;
-  fs.distances({0}, a);
-  dijkstra.distances({0}, b);
+  fs({0}, a);
+  dijkstra({0}, b);
   double fmm = 0., edges = 0.;
   for(std::size_t v = 0; v < a.size(); ++v) {
     const double c = RS::internal::dot(fs.arrays().point[0], fs.arrays().point[v]);
@@ -80,7 +80,7 @@ TEST_CASE("fs distance on a sphere of radius R scales by sqrt(1 + W^2 / R^2)", "
     RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(w));
     REQUIRE(fs.unit_length() == Approx(2.).epsilon(1e-9)); // the ball about the centroid
     std::vector<double> d;
-    fs.distances({0}, d);
+    fs({0}, d);
     double far = 0.;
     for(double x : d) far = (std::max)(far, x);
     const double W = w * 2.;
@@ -98,13 +98,13 @@ TEST_CASE("fs distance: multi-source is the minimum of single sources, component
   const Mesh m = T::soup_to_mesh<Mesh>(two);
   RS::Feature_sensitive_distance<Mesh> fs(m, RS::parameters::fs_weight(0.2));
   std::vector<double> a, b, both;
-  fs.distances({3}, a);
-  fs.distances({40}, b);
-  fs.distances({3, 40}, both);
+  fs({3}, a);
+  fs({40}, b);
+  fs({3, 40}, both);
   for(std::size_t v = 0; v < n; ++v) CHECK(both[v] == Approx((std::min)(a[v], b[v])).margin(1e-12));
   for(std::size_t v = n; v < both.size(); ++v) CHECK(std::isinf(both[v])); // no source in that component
   std::vector<double> bounded;
-  fs.distances({3}, bounded, 0.5);
+  fs({3}, bounded, 0.5);
   for(std::size_t v = 0; v < n; ++v) CHECK((a[v] <= 0.5 ? bounded[v] == a[v] : std::isinf(bounded[v])));
   CHECK_THROWS_AS(RS::Feature_sensitive_distance<Mesh>(m, RS::parameters::fs_weight(-1.)), RS::Bad_input);
 }
@@ -219,8 +219,8 @@ Remesh_report remesh_report(const Mesh& in, double w, double target_length, doub
     in, out, PMP::parameters::number_of_points_per_area_unit(4000. / PMP::area(in)));
   r.hausdorff = (std::max)(h1, h2) / diag;
 
-  const double unit = RS::internal::centroid_ball_diameter(RS::internal::make_mesh_arrays(in),
-                                                           RS::internal::make_triangle_arrays(RS::internal::make_mesh_arrays(in)));
+  const double unit = RS::internal::centroid_ball_diameter(RS::make_mesh_arrays(in),
+                                                           RS::internal::make_triangle_arrays(RS::make_mesh_arrays(in)));
   const double W = w * unit;
   std::size_t good = 0;
   for(auto f : faces(out)) {

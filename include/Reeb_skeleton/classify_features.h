@@ -102,7 +102,7 @@ auto classify_features(const TriangleMesh& tm, const NamedParameters& np = param
   using parameters::get_parameter;
   typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3 Point;
   typedef Feature_classification<TriangleMesh, Point> Result;
-  typedef internal::Mesh_arrays::index index;
+  typedef Mesh_arrays::index index;
 
   check_input(tm, np);
   const Feature_classification_options options =
@@ -114,7 +114,7 @@ auto classify_features(const TriangleMesh& tm, const NamedParameters& np = param
                               choose_parameter(get_parameter(np, internal_np::progress), Progress_callback()));
   const Integral_invariants<TriangleMesh> invariants(tm, np);
   timer.done("integral invariants");
-  const internal::Mesh_arrays& a = invariants.arrays();
+  const Mesh_arrays& a = invariants.arrays();
   const internal::Triangle_arrays& t = invariants.triangles();
   result.unit_length = invariants.embedding().unit;
   result.radii = invariants.radii();

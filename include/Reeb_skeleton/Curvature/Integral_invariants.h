@@ -185,7 +185,7 @@ template <class TriangleMesh>
 class Integral_invariants : public internal::Curvature_policy_base<TriangleMesh>
 {
   typedef internal::Curvature_policy_base<TriangleMesh> Base;
-  typedef internal::Mesh_arrays::index index;
+  typedef Mesh_arrays::index index;
 
 public:
   /// {0.015, 0.025, 0.04}: two to four mean edge lengths of the shared test
@@ -207,7 +207,7 @@ public:
 
   /// Reuses arrays already built from `tm` with its default vertex index map.
   template <class NamedParameters = parameters::Default_named_parameters>
-  Integral_invariants(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+  Integral_invariants(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                       const NamedParameters& np = parameters::default_values())
     : Base(tm, std::move(arrays))
   {
@@ -278,7 +278,7 @@ private:
 
   void compute(int threads)
   {
-    const internal::Mesh_arrays& a = this->arrays();
+    const Mesh_arrays& a = this->arrays();
     const internal::Triangle_arrays& t = this->triangles();
     const std::vector<double> length = internal::fs_edge_lengths(a, embedding_);
     const index n = t.number_of_vertices;

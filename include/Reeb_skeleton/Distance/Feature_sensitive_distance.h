@@ -10,8 +10,8 @@
 
 #include <Reeb_skeleton/Features/internal/fs_embedding.h>
 #include <Reeb_skeleton/Features/internal/fs_fast_marching.h>
-#include <Reeb_skeleton/internal/Distance_policy_interface.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
@@ -56,40 +56,40 @@ namespace Reeb_skeleton {
 /// unchanged.  Copies share the per-mesh data; queries are serialised.
 template <class TriangleMesh>
 class Feature_sensitive_distance
-  : public internal::Distance_policy_interface<Feature_sensitive_distance<TriangleMesh>, TriangleMesh>
 {
-  typedef internal::Distance_policy_interface<Feature_sensitive_distance<TriangleMesh>, TriangleMesh> Base;
-
 public:
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
 
   static double default_weight() { return 0.05; }
 
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Feature_sensitive_distance(const TriangleMesh& tm,
                                       const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
+    typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type Traits;
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
-    setup(std::make_shared<const internal::Mesh_arrays>(internal::make_mesh_arrays(tm, vpm, this->vim_)), np);
+    setup(std::make_shared<const Mesh_arrays>(
+            make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm),
+                             choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits)))),
+          np);
   }
 
   /// Reuses arrays already built from `tm` with its default vertex index map;
   /// `np` as for the other constructor (its `vertex_point_map` is not used).
   template <class NamedParameters = parameters::Default_named_parameters>
-  Feature_sensitive_distance(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+  Feature_sensitive_distance(const TriangleMesh&, std::shared_ptr<const Mesh_arrays> arrays,
                              const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     setup(std::move(arrays), np);
   }
 
-  /// Index interface (indices of the default vertex index map).
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
-                 double radius = internal::infinity()) const
+  /// `VertexDistancePolicy`: distances by vertex index (of the default
+  /// vertex index map), +infinity beyond `radius` and in components without source.
+  void operator()(const std::vector<Index>& sources, std::vector<double>& d,
+                  double radius = internal::infinity()) const
   {
     std::lock_guard<std::mutex> lock(data_->mutex);
     data_->marcher.run(sources, radius);
@@ -107,19 +107,19 @@ public:
   const std::vector<internal::Vec3>& normals() const { return data_->embedding.normal; }
   /// fs length of each edge (by edge id of `arrays()`).
   const std::vector<double>& edge_lengths() const { return data_->length; }
-  const internal::Mesh_arrays& arrays() const { return *data_->arrays; }
-  const std::shared_ptr<const internal::Mesh_arrays>& shared_arrays() const { return data_->arrays; }
+  const Mesh_arrays& arrays() const { return *data_->arrays; }
+  const std::shared_ptr<const Mesh_arrays>& shared_arrays() const { return data_->arrays; }
   const internal::Triangle_arrays& triangles() const { return data_->triangles; }
   const internal::Fs_embedding& embedding() const { return data_->embedding; }
 
 private:
   struct Data
   {
-    Data(std::shared_ptr<const internal::Mesh_arrays> a, internal::Triangle_arrays t, internal::Fs_embedding e)
+    Data(std::shared_ptr<const Mesh_arrays> a, internal::Triangle_arrays t, internal::Fs_embedding e)
       : arrays(std::move(a)), triangles(std::move(t)), embedding(std::move(e)),
         length(internal::fs_edge_lengths(*arrays, embedding)), fans(triangles, length), marcher(fans)
     {}
-    std::shared_ptr<const internal::Mesh_arrays> arrays;
+    std::shared_ptr<const Mesh_arrays> arrays;
     internal::Triangle_arrays triangles;
     internal::Fs_embedding embedding;
     std::vector<double> length;
@@ -129,7 +129,7 @@ private:
   };
 
   template <class NamedParameters>
-  void setup(std::shared_ptr<const internal::Mesh_arrays> arrays, const NamedParameters& np)
+  void setup(std::shared_ptr<const Mesh_arrays> arrays, const NamedParameters& np)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;

@@ -10,7 +10,7 @@
 
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/Features/internal/face_table.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 

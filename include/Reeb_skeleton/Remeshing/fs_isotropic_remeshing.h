@@ -18,7 +18,7 @@
 #include <Reeb_skeleton/Features/internal/fs_embedding.h>
 #include <Reeb_skeleton/check_input.h>
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
@@ -330,7 +330,7 @@ void fs_isotropic_remeshing(const TriangleMesh& tm, double target_edge_length, O
                     "target_edge_length must be positive, got " + std::to_string(target_edge_length));
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
-  const internal::Mesh_arrays a = internal::make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm));
+  const Mesh_arrays a = make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm));
   const internal::Triangle_arrays t = internal::make_triangle_arrays(a);
   const internal::Fs_embedding e = internal::make_fs_embedding(
     a, t, choose_parameter(get_parameter(np, internal_np::fs_weight), 0.05),

@@ -12,7 +12,7 @@
 #ifndef REEB_SKELETON_FEATURES_INTERNAL_FACE_SETS_H
 #define REEB_SKELETON_FEATURES_INTERNAL_FACE_SETS_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>

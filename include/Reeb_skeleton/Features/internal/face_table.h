@@ -8,7 +8,7 @@
 #ifndef REEB_SKELETON_FEATURES_INTERNAL_FACE_TABLE_H
 #define REEB_SKELETON_FEATURES_INTERNAL_FACE_TABLE_H
 
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <CGAL/boost/graph/helpers.h>

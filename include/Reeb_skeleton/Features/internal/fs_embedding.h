@@ -19,7 +19,7 @@
 
 #include <Reeb_skeleton/Curvature/Tailor_curvature.h>
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <cmath>

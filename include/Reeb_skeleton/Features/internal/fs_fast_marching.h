@@ -21,7 +21,7 @@
 
 #include <Reeb_skeleton/Features/internal/fs_embedding.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>
