@@ -9,6 +9,9 @@
 #include <Reeb_skeleton/Distance/Feature_sensitive_distance.h>
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/Remeshing/fs_isotropic_remeshing.h>
+#include <Reeb_skeleton/affine_invariant_skeleton.h>
+#include <Reeb_skeleton/enhanced_topological_skeleton.h>
+#include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -307,4 +310,24 @@ TEST_CASE("fs isotropic remeshing: a sphere stays a closed sphere; bad lengths a
   for(auto v : vertices(out)) CHECK(std::sqrt(CGAL::squared_distance(v->point(), T::Point_3(0, 0, 0))) == Approx(1.).epsilon(0.01));
   Mesh bad;
   CHECK_THROWS_AS(RS::fs_isotropic_remeshing(m, 0., bad), RS::Bad_input);
+}
+
+TEST_CASE("the fs distance and the integral invariants compose with every method", "[fs_metric][composition]")
+{
+  // A star with 5 arms: every composition must find the 5 tips as leaves, no cycle.
+  const Mesh m = T::soup_to_mesh<Mesh>(T::star(5, 40));
+  const RS::Feature_sensitive_distance<Mesh> fs(m);
+  const RS::Integral_invariants<Mesh> ii(m);
+  const auto features = RS::Curvature_region_features<RS::Integral_invariants<Mesh> >(ii, 10.);
+  const auto a = RS::enhanced_topological_skeleton(m, RS::parameters::distance_policy(std::cref(fs)));
+  const auto b = RS::enhanced_topological_skeleton(
+    m, RS::parameters::distance_policy(std::cref(fs)).feature_point_policy(features).graph_builder(RS::Ring_expansion_graph()));
+  const auto c = RS::affine_invariant_skeleton(m, RS::parameters::distance_policy(std::cref(fs)));
+  const auto d = RS::affine_invariant_skeleton(m, RS::parameters::feature_point_policy(features));
+  const auto e = RS::enhanced_topological_skeleton(
+    m, RS::parameters::distance_policy(std::cref(fs)).refine_constrictions(true).curvature_policy(std::cref(ii)));
+  for(const auto* r : {&a, &b, &c, &d, &e}) {
+    CHECK(r->feature_points.size() == 5u);
+    CHECK(RS::number_of_independent_cycles(r->skeleton) == 0u);
+  }
 }

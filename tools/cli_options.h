@@ -47,6 +47,7 @@ struct Options
   std::size_t cutoff = 10;
   int refine = -1;           // -1: the method's default
   std::vector<double> radii; // Tailor radii (empty: default)
+  double fs_weight = 0.05;   // --distance fs: w
   bool has_threshold = false;
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
@@ -178,8 +179,10 @@ inline void add_options(CLI::App& app, Options& o)
     ->check(one_of({"tierny", "mortara"}))->group(method);
   app.add_option("--features", o.features, "crossed (crossed extrema) | tailor (high-curvature regions)")
     ->check(one_of({"crossed", "tailor"}))->group(method);
-  app.add_option("--distance", o.distance, "dijkstra | heat | exact | ring")
-    ->check(one_of({"dijkstra", "heat", "exact", "ring"}))->group(method);
+  app.add_option("--distance", o.distance, "dijkstra | heat | exact | ring | fs (feature-sensitive, see --fs-weight)")
+    ->check(one_of({"dijkstra", "heat", "exact", "ring", "fs"}))->group(method);
+  app.add_option("--fs-weight", o.fs_weight, "fs distance: w, the weight of the normals for the model's unit length (0.05)")
+    ->check(real_in(0., 10., false, false))->group(method);
   app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion)")
     ->check(one_of({"contours", "rings"}))->group(method);
   app.add_option("--epsilon", o.epsilon, "crossed extrema: neighbourhood, fraction of the diameter (0.05)")

@@ -12,6 +12,7 @@
 
 #include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
 #include <Reeb_skeleton/Distance/Exact_geodesic_distance.h>
+#include <Reeb_skeleton/Distance/Feature_sensitive_distance.h>
 #include <Reeb_skeleton/Distance/Heat_method_distance.h>
 #include <Reeb_skeleton/Distance/Ring_distance.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
@@ -56,10 +57,13 @@ private:
   std::function<void(const std::vector<RS::Index>&, std::vector<double>&, double)> query_;
 };
 
-/// The distance policy named `name` (dijkstra, heat, exact, ring) on `tm`.
+/// The distance policy named `name` (dijkstra, heat, exact, ring, fs) on
+/// `tm`; `fs_weight` is the w of the feature-sensitive distance.
 template <class TriangleMesh>
-Any_distance make_distance(const std::string& name, const TriangleMesh& tm)
+Any_distance make_distance(const std::string& name, const TriangleMesh& tm, double fs_weight = 0.05)
 {
+  if(name == "fs")
+    return Any_distance(RS::Feature_sensitive_distance<TriangleMesh>(tm, RS::parameters::fs_weight(fs_weight)));
   if(name == "dijkstra") return Any_distance(RS::Edge_dijkstra_distance<TriangleMesh>(tm));
   if(name == "heat") return Any_distance(RS::Heat_method_distance<TriangleMesh>(tm));
   if(name == "exact") return Any_distance(RS::Exact_geodesic_distance<TriangleMesh>(tm));
@@ -72,7 +76,8 @@ Any_distance make_distance(const std::string& name, const TriangleMesh& tm)
 struct Composition
 {
   std::string method = "tierny";    ///< tierny | mortara
-  std::string features, distance, graph; ///< crossed|tailor, dijkstra|heat|exact|ring, contours|rings
+  std::string features, distance, graph; ///< crossed|tailor, dijkstra|heat|exact|ring|fs, contours|rings
+  double fs_weight = 0.05;          ///< w of the fs distance
   int refine = -1;                  ///< -1: the method's default
   double epsilon = 0.05;            ///< crossed extrema
   std::vector<double> radii;        ///< Tailor, relative (empty: default)

@@ -114,6 +114,7 @@ Composition composition_of(const Options& o)
   c.refine = o.refine;
   c.epsilon = o.epsilon;
   c.radii = o.radii;
+  c.fs_weight = o.fs_weight;
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
   return c.resolved();
@@ -131,6 +132,7 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
   }
+  if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
   if(!c.refine) {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
@@ -165,7 +167,7 @@ int run(const Options& o)
     !o.quiet && (o.progress == 1 || (o.progress == -1 && isatty(2) && summary.vertices > 100000));
   const Composition c = composition_of(o);
   const auto distance_start = std::chrono::steady_clock::now();
-  const Any_distance distance = make_distance(c.distance, mesh);
+  const Any_distance distance = make_distance(c.distance, mesh, c.fs_weight);
   timings.emplace_back("distance_setup", seconds_since(distance_start));
   const auto np = RS::parameters::progress(show_progress ? progress_printer() : RS::Progress_callback());
   const RS::Skeleton_result<Mesh> r = run_composition(mesh, c, distance, np);

@@ -98,6 +98,7 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"method", c.method},
     {"features", c.features},
     {"distance", c.distance},
+    {"fs_weight", c.fs_weight},
     {"graph", c.graph},
     {"epsilon", o.epsilon},
     {"radii", radii},
