@@ -47,7 +47,8 @@ struct Options
   std::size_t cutoff = 10;
   int refine = -1;           // -1: the method's default
   std::vector<double> radii; // Tailor radii (empty: default)
-  double fs_weight = 0.05;   // --distance fs: w
+  double fs_weight = 0.05;   // --distance fs and --method lai: w
+  std::string remesh;        // --method lai: write the fs-isotropic mesh here
   bool has_threshold = false;
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
@@ -175,14 +176,16 @@ inline void add_options(CLI::App& app, Options& o)
   const std::string method = "Method";
   app.add_option("--method", o.method,
                  "tierny: enhanced topological skeleton (crossed, dijkstra, contours, refined) | "
-                 "mortara: affine-invariant skeleton (tailor, ring, rings, not refined)")
-    ->check(one_of({"tierny", "mortara"}))->group(method);
+                 "mortara: affine-invariant skeleton (tailor, ring, rings, not refined) | "
+                 "lai: feature classification (ridges, valleys, prongs; --fs-weight, --radii, --remesh)")
+    ->check(one_of({"tierny", "mortara", "lai"}))->group(method);
   app.add_option("--features", o.features, "crossed (crossed extrema) | tailor (high-curvature regions)")
     ->check(one_of({"crossed", "tailor"}))->group(method);
   app.add_option("--distance", o.distance, "dijkstra | heat | exact | ring | fs (feature-sensitive, see --fs-weight)")
     ->check(one_of({"dijkstra", "heat", "exact", "ring", "fs"}))->group(method);
-  app.add_option("--fs-weight", o.fs_weight, "fs distance: w, the weight of the normals for the model's unit length (0.05)")
+  app.add_option("--fs-weight", o.fs_weight, "fs distance and lai: w, the weight of the normals for the model's unit length (0.05)")
     ->check(real_in(0., 10., false, false))->group(method);
+  app.add_option("--remesh", o.remesh, "lai: write the fs-isotropic remeshing (OFF) to FILE")->group(method);
   app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion)")
     ->check(one_of({"contours", "rings"}))->group(method);
   app.add_option("--epsilon", o.epsilon, "crossed extrema: neighbourhood, fraction of the diameter (0.05)")

@@ -10,6 +10,7 @@
 
 #include "cli_options.h"
 #include "composition.h"
+#include "feature_classification_run.h"
 #include "input_numbering.h"
 #include "mesh_summary.h"
 #include "output_paths.h"
@@ -165,6 +166,7 @@ int run(const Options& o)
 
   const bool show_progress =
     !o.quiet && (o.progress == 1 || (o.progress == -1 && isatty(2) && summary.vertices > 100000));
+  if(o.method == "lai") return run_feature_classification(o, mesh, summary, input, timings);
   const Composition c = composition_of(o);
   const auto distance_start = std::chrono::steady_clock::now();
   const Any_distance distance = make_distance(c.distance, mesh, c.fs_weight);
@@ -249,7 +251,8 @@ int main(int argc, char** argv)
     std::cout << o.help_text;
     return 0;
   }
-  for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
+  if(o.method != "lai")
+    for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
   try {
     return o.mesh_type == "polyhedron" ? run<Polyhedron>(o) : run<Surface_mesh>(o);
   } catch(const RS::Bad_input& e) {
