@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+namespace reeb_skeleton_cli {
+
 template <class Mesh, class Summary, class Numbering>
 int run_feature_classification(const Options& o, const Mesh& mesh, const Summary& summary, const Numbering& input,
                                std::vector<std::pair<std::string, double> >& timings)
@@ -99,5 +101,7 @@ int run_feature_classification(const Options& o, const Mesh& mesh, const Summary
   }
   return 0;
 }
+
+} // namespace reeb_skeleton_cli
 
 #endif // REEB_SKELETON_TOOLS_FEATURE_CLASSIFICATION_RUN_H
