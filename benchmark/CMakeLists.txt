@@ -47,3 +47,5 @@ if(BUILD_TESTING)
 endif()
 # Reading: our reader against CGAL's, and the shapes that once made it quadratic.
 reeb_skeleton_add_benchmark(read_benchmark read_benchmark.cpp)
+# Feature classification (paper 003) with CGAL's jet fitting and isotropic remeshing as peers.
+reeb_skeleton_add_benchmark(feature_benchmark feature_benchmark.cpp)

@@ -15,3 +15,7 @@ reeb_skeleton_add_example(affine_invariant_skeleton_sm)
 reeb_skeleton_add_example(affine_invariant_skeleton_polyhedron)
 # A user's own distance and feature-point policies, composed with both graph builders.
 reeb_skeleton_add_example(user_policies)
+reeb_skeleton_add_example(classify_features_sm)
+reeb_skeleton_add_example(classify_features_polyhedron)
+reeb_skeleton_add_example(edit_prong)
+reeb_skeleton_add_example(edit_ridge)

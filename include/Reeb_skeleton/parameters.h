@@ -66,8 +66,13 @@
 // Diffusion distance and the kinematic Reeb graph (paper 002).
 #define REEB_SKELETON_KINEMATIC_PARAMETERS(X)
 
-// Feature-sensitive metric, integral invariants and feature classification (paper 003).
-#define REEB_SKELETON_FEATURE_PARAMETERS(X)
+// Feature-sensitive metric, integral invariants, feature classification and
+// editing (paper 003, SPEC section 4; doc/feature_classification.md).
+#define REEB_SKELETON_FEATURE_PARAMETERS(X)                                      \
+  X(fs_weight_t, fs_weight, fs_weight)                                            \
+  X(normal_scale_t, normal_scale, normal_scale)                                   \
+  X(invariant_radii_t, invariant_radii, invariant_radii)                          \
+  X(feature_options_t, feature_options, feature_options)
 
 // Robust feature points, constriction tests, part clean-up.
 #define REEB_SKELETON_QUALITY_PARAMETERS(X)
