@@ -181,7 +181,11 @@ TEST_CASE("sweep of an open surface: the contour ends at the hole", "[sweep]")
     const int ring = int(i) / 6; // 0 .. 11 along the tube
     return std::abs(ring - 5.3) + 1e-3 * double(i % 6);
   });
-  CHECK(t.events.front().rfind("start", 0) == 0);
+  // The minimum is on ring 5: once that ring is swept the contour splits in
+  // two, one on each side, and each ends at its hole: exactly four events.
+  REQUIRE(t.events.size() == 4);
+  CHECK(t.events[0].rfind("start", 0) == 0);
+  CHECK(t.events[1].rfind("split 2", 0) == 0);
   CHECK(std::count(t.events.begin(), t.events.end(), "finish") == 2);
 }
 
