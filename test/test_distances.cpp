@@ -24,6 +24,8 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -169,6 +171,25 @@ std::vector<double> bfs(const Surface_mesh& m, const std::vector<std::size_t>& s
   return d;
 }
 
+// Shortest paths along the edges by BGL's Dijkstra on a graph built here from
+// the edges and their lengths: the reference of the package's own edge Dijkstra.
+std::vector<double> bgl_dijkstra(const Surface_mesh& m, const std::vector<std::size_t>& sources)
+{
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                boost::property<boost::edge_weight_t, double> > Graph;
+  Graph g(num_vertices(m));
+  for(auto e : m.edges()) {
+    const auto a = m.vertex(e, 0), b = m.vertex(e, 1);
+    add_edge(std::size_t(a), std::size_t(b), std::sqrt(CGAL::squared_distance(m.point(a), m.point(b))), g);
+  }
+  std::vector<double> best(num_vertices(m), inf), d(num_vertices(m));
+  for(std::size_t s : sources) {
+    boost::dijkstra_shortest_paths(g, s, boost::distance_map(d.data()));
+    for(std::size_t i = 0; i < d.size(); ++i) best[i] = (std::min)(best[i], d[i]);
+  }
+  return best;
+}
+
 std::vector<double> pointwise_min(const std::vector<double>& a, const std::vector<double>& b)
 {
   std::vector<double> m(a.size());
@@ -256,6 +277,8 @@ TEST_CASE("distance policies on the unit icosphere, one and two sources", "[dist
     CHECK(dijkstra_rel / double(far) <= 0.10);
     CHECK(dijkstra_rel_max <= 0.25);
     CHECK(max_abs_difference(dd, gc) <= 0.07 * pi);
+    // Paths of equal length may round differently: compare up to rounding.
+    CHECK(max_abs_difference(dd, bgl_dijkstra(m, sources)) <= 1e-12);
     CHECK(dr == bfs(m, sources));
   }
 
