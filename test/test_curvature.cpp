@@ -11,6 +11,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <catch2/catch.hpp>
 
@@ -62,6 +63,23 @@ S::Soup disjoint_union(const S::Soup& a, S::Soup b, double shift)
   return u;
 }
 
+// 2 pi, or pi at a boundary vertex, minus the corner angles at each vertex
+// (atan2 of |u x w| and u . w: accurate for small and large angles).
+std::vector<double> angle_defects_by_hand(const Mesh& m)
+{
+  std::vector<double> defect(num_vertices(m), 0.);
+  for(auto v : vertices(m)) defect[std::size_t(v)] = CGAL::is_border(v, m) ? pi : 2. * pi;
+  for(auto f : faces(m)) {
+    auto h = halfedge(f, m);
+    for(int c = 0; c < 3; ++c, h = next(h, m)) {
+      const auto& p = m.point(target(h, m));
+      const K::Vector_3 u = m.point(source(h, m)) - p, w = m.point(target(next(h, m), m)) - p;
+      defect[std::size_t(target(h, m))] -= std::atan2(std::sqrt(CGAL::cross_product(u, w).squared_length()), u * w);
+    }
+  }
+  return defect;
+}
+
 } // namespace
 
 TEST_CASE("Gaussian curvature of a unit icosphere is 1", "[curvature]")
@@ -93,12 +111,17 @@ TEST_CASE("angle defects sum to 2 pi chi", "[curvature]")
     RS::Gaussian_curvature<Mesh> g(m);
     CHECK(std::abs(sum(g.angle_defect_values()) - 2. * pi * c.chi) < 1e-9);
 
-    // The option and the accessor give the defects through property maps.
+    // The option and the accessor give the defects through property maps,
+    // each equal to 2 pi (pi on the boundary) minus the corner angles summed here.
     auto k = m.add_property_map<vertex_descriptor, double>("v:k", 0.).first;
     auto d = m.add_property_map<vertex_descriptor, double>("v:d", 0.).first;
     RS::Gaussian_curvature<Mesh>(m, RS::parameters::integrated_curvature(true))(k);
     g.angle_defects(d);
-    for(auto v : vertices(m)) CHECK(k[v] == d[v]);
+    const std::vector<double> defect = angle_defects_by_hand(m);
+    double worst = 0.;
+    for(auto v : vertices(m))
+      worst = std::max({worst, std::abs(k[v] - defect[std::size_t(v)]), std::abs(d[v] - defect[std::size_t(v)])});
+    CHECK(worst < 1e-9);
   }
 }
 
@@ -232,11 +255,18 @@ TEST_CASE("Tailor special cases: ball larger than the shape, several curves", "[
   CHECK(x.ratio == Approx(0.4).epsilon(0.05)); // two loops of length ~ 2 pi 0.2, R = 1
   CHECK(x.angle > pi / 2.);                     // the loops lie below the tangent plane
 
-  // The free function gives what the class gives.
-  std::vector<std::vector<double> > a, b;
+  // The free function, at every vertex: the torus is invariant under the
+  // rotation by one of its 120 steps, so the angle depends only on the
+  // vertex's place around the tube (j of vertex i * 24 + j); the value at
+  // vertex 0 is the class's (the ball's radius followed reference_length).
+  std::vector<std::vector<double> > a;
   RS::tailor_angles(tube, std::vector<double>{1.}, a, RS::parameters::reference_length(1.));
-  t.angles(b);
-  CHECK(a == b);
+  REQUIRE(a.size() == 1);
+  REQUIRE(a[0].size() == num_vertices(tube));
+  double asymmetry = 0.;
+  for(std::size_t v = 0; v < a[0].size(); ++v) asymmetry = std::max(asymmetry, std::abs(a[0][v] - a[0][v % 24]));
+  CHECK(asymmetry < 1e-6);
+  CHECK(a[0][0] == Approx(x.angle).margin(1e-12));
 }
 
 TEST_CASE("curvatures under rigid motions and scaling", "[curvature]")
