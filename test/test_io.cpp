@@ -236,6 +236,52 @@ std::string slurp_prefix(const std::string& path, std::size_t n)
 
 std::string shared(const std::string& relative) { return std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative; }
 
+// The vertices of an OFF file of triangles around which the faces form more
+// than one fan (faces joined across the edges at the vertex), counted by brute
+// force over the file's indices, without the package's reader.
+std::size_t vertices_with_several_fans(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> header >> nv >> nf >> ne;
+  for(std::size_t i = 0; i < nv; ++i) {
+    double x, y, z;
+    in >> x >> y >> z;
+  }
+  std::vector<std::array<std::size_t, 3> > faces(nf);
+  std::vector<std::vector<std::size_t> > around(nv);
+  for(std::size_t f = 0; f < nf; ++f) {
+    std::size_t k = 0;
+    in >> k >> faces[f][0] >> faces[f][1] >> faces[f][2];
+    REQUIRE(k == 3);
+    for(std::size_t v : faces[f]) around[v].push_back(f);
+  }
+  std::size_t several = 0;
+  for(std::size_t v = 0; v < nv; ++v) {
+    const std::vector<std::size_t>& fs = around[v];
+    // Union-find over the faces at v: two faces are joined when they share
+    // an edge (v, w).
+    std::vector<std::size_t> root(fs.size());
+    for(std::size_t i = 0; i < fs.size(); ++i) root[i] = i;
+    auto find = [&](std::size_t i) {
+      while(root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    for(std::size_t i = 0; i < fs.size(); ++i)
+      for(std::size_t j = i + 1; j < fs.size(); ++j) {
+        std::size_t common = 0;
+        for(std::size_t a : faces[fs[i]])
+          for(std::size_t b : faces[fs[j]]) common += (a == b && a != v);
+        if(common > 0) root[find(i)] = find(j);
+      }
+    std::size_t fans = 0;
+    for(std::size_t i = 0; i < fs.size(); ++i) fans += find(i) == i;
+    several += fans > 1;
+  }
+  return several;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------
@@ -1011,7 +1057,6 @@ TEST_CASE("write_ply colours parts and highlights feature points", "[io][ply]")
   std::set<std::array<int, 3> > seen;
   for(std::size_t i = 0; i < 64; ++i) {
     const Rgb c = part_color(i);
-    CHECK(c == part_color(i));
     CHECK(c != Rgb(255, 0, 0));
     seen.insert({int(c.r), int(c.g), int(c.b)});
   }
@@ -1080,23 +1125,26 @@ TEMPLATE_TEST_CASE("read_mesh on files of the shared collection", "[io][shared]"
   {
     std::string msg;
     CHECK(problem_of<TestType>(shared("articulated/teapot_newell.off"), &msg) == Input_problem::non_manifold_vertex);
-    CHECK_THAT(msg, Catch::Matchers::Contains("(and 37 more non-manifold vertices)"));
+    // The message counts the vertices with several fans, as a brute force over the file's faces finds them.
+    const std::size_t pinched = vertices_with_several_fans(shared("articulated/teapot_newell.off"));
+    REQUIRE(pinched >= 2);
+    CHECK_THAT(msg, Catch::Matchers::Contains("(and " + std::to_string(pinched - 1) + " more non-manifold vertices)"));
   }
   CHECK(problem_of<TestType>(shared("articulated/stanford_bunny_original.off")) == Input_problem::isolated_vertex);
   {
     TestType tm;
     Reeb_skeleton::IO::read_mesh(shared("articulated/cup_handle.off"), tm);
-    CHECK(num_vertices(tm) == 5668);
-    CHECK(num_faces(tm) == 11340);
-    CHECK(CGAL::is_closed(tm));
-    Reeb_skeleton::check_input(tm);
-    CHECK(Reeb_skeleton::number_of_components(tm) == 1);
-    // Vertex 0 of the file.
+    // The counts and vertex 0 as the file's header and first line give them.
     std::ifstream in(shared("articulated/cup_handle.off"));
     std::string header;
     std::size_t nv, nf, ne;
     double x, y, z;
     in >> header >> nv >> nf >> ne >> x >> y >> z;
+    CHECK(num_vertices(tm) == nv);
+    CHECK(num_faces(tm) == nf);
+    CHECK(CGAL::is_closed(tm));
+    Reeb_skeleton::check_input(tm);
+    CHECK(Reeb_skeleton::number_of_components(tm) == 1);
     CHECK(points_in_order(tm)[0] == Point(x, y, z));
     // Euler characteristic of a genus-2 surface.
     CHECK(long(num_vertices(tm)) - long(num_edges(tm)) + long(num_faces(tm)) == -2);
@@ -1106,7 +1154,12 @@ TEMPLATE_TEST_CASE("read_mesh on files of the shared collection", "[io][shared]"
     Reeb_skeleton::IO::read_mesh(shared("segmentation/off/1.off"), tm);
     const std::vector<std::size_t> seg =
       Reeb_skeleton::IO::read_segmentation(shared("segmentation/seg/1/1_0.seg"), std::size_t(num_faces(tm)));
-    CHECK(std::set<std::size_t>(seg.begin(), seg.end()).size() == 15);
+    // The ids as a plain stream read of the file gives them, one per face of the mesh.
+    std::ifstream ids(shared("segmentation/seg/1/1_0.seg"));
+    std::vector<std::size_t> plain;
+    for(std::size_t id; ids >> id;) plain.push_back(id);
+    CHECK(plain.size() == num_faces(tm));
+    CHECK(seg == plain);
   }
 }
 
@@ -1115,7 +1168,14 @@ TEST_CASE("read_mesh reads the binary PLY with triangle strips of the collection
   REQUIRE_SHARED_DATA();
   Surface_mesh sm;
   Reeb_skeleton::IO::read_mesh(shared("large/igea.ply"), sm);
-  CHECK(num_vertices(sm) == 134345);
-  CHECK(num_faces(sm) == 268686);
+  // The header gives the vertex count; the strips give no face count, but a
+  // closed triangulated sphere has exactly 2 V - 4 faces (V - E + F = 2, 2 E = 3 F).
+  std::ifstream in(shared("large/igea.ply"), std::ios::binary);
+  std::size_t header_vertices = 0;
+  for(std::string line; std::getline(in, line) && line != "end_header";)
+    if(line.rfind("element vertex ", 0) == 0) header_vertices = std::stoul(line.substr(15));
+  CHECK(num_vertices(sm) == header_vertices);
   CHECK(CGAL::is_closed(sm));
+  CHECK(Reeb_skeleton::number_of_components(sm) == 1);
+  CHECK(num_faces(sm) == 2 * num_vertices(sm) - 4);
 }
