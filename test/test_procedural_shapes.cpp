@@ -141,6 +141,7 @@ TEST_CASE("procedural shapes: geodesic sphere, icosphere, ellipsoid", "[procedur
   CHECK(soup_signed_volume(e) == Approx(4. / 3. * pi).epsilon(0.02));
   CHECK(geodesic_ellipsoid(2., 1., 0.5, 8).points == e.points);
 
+  // 20 f^2 faces: 10000 faces at f = sqrt(500) = 22.4, rounded.
   CHECK(resolution_for_faces([](std::size_t r) { return geodesic_sphere(r); }, 10000, 8) == 22);
   CHECK_THROWS_AS(geodesic_sphere(0), std::invalid_argument);
 }
@@ -339,15 +340,37 @@ TEST_CASE("mesh transforms: rotations and similarities", "[procedural]")
     CHECK(random_rotation(seed) == R);
   }
   CHECK(random_rotation(1) != random_rotation(2));
-  // the generator is fixed by the standard: the 10000th mt19937 output
-  Seeded_random rnd(5489u);
-  double u = rnd.uniform();
-  CHECK(u >= 0.);
-  CHECK(u < 1.);
+  // The seeded generator: the same sequence from the same seed, uniform on
+  // [0, 1) (mean 1/2 and variance 1/12 of 20000 draws, within 4 standard
+  // errors), and below(6) unbiased (chi-square of 60000 draws, 5 degrees of
+  // freedom: 25 is exceeded with probability 1.4e-4).
   {
-    std::mt19937 g(5489u);
-    g.discard(9999);
-    CHECK(g() == 4123659995u);
+    Seeded_random a(5489u), b(5489u), c(5490u);
+    const std::size_t n = 20000;
+    double sum = 0., sum2 = 0., lowest = 1., highest = 0.;
+    std::size_t same = 0, differ = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const double u = a.uniform(), w = c.uniform();
+      same += u == b.uniform();
+      differ += u != w;
+      sum += u, sum2 += u * u;
+      lowest = std::min(lowest, u), highest = std::max(highest, u);
+    }
+    CHECK(same == n);
+    CHECK(differ == n);
+    CHECK(lowest >= 0.);
+    CHECK(highest < 1.);
+    CHECK(std::abs(sum / double(n) - 0.5) < 4. * std::sqrt(1. / 12. / double(n)));
+    CHECK(std::abs(sum2 / double(n) - sum * sum / double(n) / double(n) - 1. / 12.) < 4. * std::sqrt(1. / 180. / double(n)));
+    std::vector<double> count(6, 0.);
+    for(std::size_t i = 0; i < 6 * 10000; ++i) {
+      const std::uint64_t k = a.below(6);
+      REQUIRE(k < 6);
+      count[k] += 1.;
+    }
+    double chi2 = 0.;
+    for(double x : count) chi2 += (x - 10000.) * (x - 10000.) / 10000.;
+    CHECK(chi2 < 25.);
   }
   const Matrix_3 Rz = rotation_matrix(Vector_3(0, 0, 2), pi / 2);
   const Point_3 q = transform_point(Rz, Vector_3(0, 0, 0), Point_3(1, 0, 0));
