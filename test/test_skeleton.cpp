@@ -245,10 +245,12 @@ TEST_CASE("several components are processed one by one", "[skeleton][components]
   for(auto n : boost::make_iterator_range(vertices(r.skeleton))) components.insert(r.skeleton[n].component);
   CHECK(components == std::set<std::size_t>{0, 1});
   CHECK(RS::number_of_independent_cycles(r.skeleton) == 1); // the torus' cycle
-  const Summary star_alone = run(mesh_of(T::star(3, 48)));
+  // The star's three tips, as when it is alone; the torus has at least two
+  // (distinct ends of its distance function).
   std::size_t star_points = 0;
   for(auto v : r.feature_points) star_points += std::size_t(v) < offset;
-  CHECK(star_points == star_alone.feature_points);
+  CHECK(star_points == 3);
+  CHECK(r.feature_points.size() - star_points >= 2);
   // Every node lies in one component: its vertices agree.
   for(auto n : boost::make_iterator_range(vertices(r.skeleton)))
     for(auto v : r.skeleton[n].vertices) CHECK((std::size_t(v) >= offset) == (r.skeleton[n].component == 1));
@@ -419,7 +421,22 @@ TEST_CASE("results are also written to the user's property maps and output itera
   CHECK(fnode == r.face_node);
   CHECK(fvalue == r.function);
   CHECK(points == r.feature_points);
+  // What the maps hold is a partition that the skeleton's nodes agree with:
+  // every vertex in the node its map names, every face in the node of one of
+  // its vertices, one feature point per arm, f_m as SPEC.md defines it.
   CHECK(points.size() == 4);
+  for(auto v : m.vertices()) {
+    REQUIRE(vnode[v] < num_vertices(r.skeleton));
+    const auto& owned = r.skeleton[vnode[v]].vertices;
+    CHECK(std::find(owned.begin(), owned.end(), v) != owned.end());
+    CHECK((fvalue[v] >= 0. && fvalue[v] <= 1.)); // f_m is normalised to [0, 1] ...
+  }
+  for(auto v : points) CHECK(fvalue[v] == 1.); // ... with its maxima at the feature points
+  for(auto f : m.faces()) {
+    bool of_a_vertex = false;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) of_a_vertex = of_a_vertex || vnode[v] == fnode[f];
+    CHECK(of_a_vertex);
+  }
 }
 
 TEST_CASE("every method gives the same answer at any scale a double holds", "[skeleton][invariance][scale]")
