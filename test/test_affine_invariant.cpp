@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -330,9 +331,21 @@ TEST_CASE("the method's defaults and named parameters", "[affine][parameters]")
          .graph_builder(RS::Ring_expansion_graph()));
   CHECK(shape_of(m, explicit_defaults) == shape_of(m, r));
   CHECK(explicit_defaults.vertex_node == r.vertex_node);
-  // The mapping function is the normalised ring distance: f_m = 1 - rings / max rings.
-  std::vector<double> rings(num_vertices(m));
-  RS::vertex_distances(m, ring, r.feature_points, boost::make_iterator_property_map(rings.begin(), get(boost::vertex_index, m)));
+  // The mapping function is the normalised ring distance: f_m = 1 - rings / max rings,
+  // with the rings counted here by a breadth-first search from the representatives.
+  REQUIRE(!r.feature_points.empty());
+  std::vector<double> rings(num_vertices(m), -1.);
+  std::deque<Vertex> queue(r.feature_points.begin(), r.feature_points.end());
+  for(Vertex v : queue) rings[std::size_t(v)] = 0.;
+  while(!queue.empty()) {
+    const Vertex v = queue.front();
+    queue.pop_front();
+    for(Vertex w : CGAL::vertices_around_target(v, m))
+      if(rings[std::size_t(w)] < 0.) {
+        rings[std::size_t(w)] = rings[std::size_t(v)] + 1.;
+        queue.push_back(w);
+      }
+  }
   const double max_rings = *std::max_element(rings.begin(), rings.end());
   double worst = 0.;
   for(std::size_t v = 0; v < rings.size(); ++v)
@@ -403,6 +416,11 @@ TEST_CASE("the part map, the drawing and the public stage", "[affine][output]")
   CHECK(num_vertices(alone) == num_vertices(sk));
   CHECK(num_edges(alone) == num_edges(sk));
   CHECK(parts == r.vertex_node);
+  // ... and that graph is the star's: a tree with one terminal node per arm.
+  std::size_t terminals = 0;
+  for(auto n : boost::make_iterator_range(vertices(alone))) terminals += alone[n].kind == RS::Node_kind::terminal;
+  CHECK(terminals == 5);
+  CHECK(RS::number_of_independent_cycles(alone) == 0);
 }
 
 TEST_CASE("ring graphs with parallel arcs, holes and several components", "[affine][topology]")
