@@ -16,7 +16,7 @@ readers=("$@")
 binary="$build/fuzz/fuzz_read_mesh"
 [ -x "$binary" ] || "$root/scripts/sanitize.sh" --build-only
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$root/scripts/ubsan.supp}"
 
 failed=0
 mkdir -p "$build/fuzz-artifacts"

@@ -11,7 +11,9 @@ build_only=0
 if [ "${1:-}" = "--build-only" ]; then build_only=1; shift; fi
 "$root/scripts/setup.sh" --sanitizers
 
-flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# UBSan checks stay recoverable so that scripts/ubsan.supp can silence the
+# dependencies' defects; halt_on_error below still makes every other report fatal.
+flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="$flags" -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
   -DREEB_SKELETON_BUILD_EXAMPLES=OFF -DREEB_SKELETON_BUILD_BENCHMARKS=OFF -DREEB_SKELETON_BUILD_FUZZERS=ON \
@@ -21,6 +23,6 @@ cmake --build "$build" -j "$jobs"
 
 # Leaks are reported too; a sanitizer report aborts the test that caused it.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$root/scripts/ubsan.supp}"
 # The install test builds a plain consumer: nothing to sanitize there.
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E '^install_consumer$' "$@"
