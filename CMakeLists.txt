@@ -18,7 +18,7 @@ endif()
 
 option(REEB_SKELETON_BUILD_EXAMPLES   "Build the examples"               ON)
 option(REEB_SKELETON_BUILD_TOOLS      "Build the reeb_skeleton program"  ON)
-option(REEB_SKELETON_BUILD_BENCHMARKS "Build the benchmarks"             ON)
+option(REEB_SKELETON_BUILD_BENCHMARKS "Define the benchmarks (built by the `benchmarks` target, not by `all`)" ON)
 option(REEB_SKELETON_BUILD_FUZZERS    "Build the libFuzzer targets (clang)" OFF)
 
 include(GNUInstallDirs)
@@ -30,6 +30,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(TBB QUIET)
+include(cmake/check_targets.cmake)
 
 add_library(Reeb_skeleton INTERFACE)
 add_library(Reeb_skeleton::Reeb_skeleton ALIAS Reeb_skeleton)

@@ -13,8 +13,12 @@ string(REPLACE ";" " " REEB_SKELETON_CGAL_OPTIONS "${REEB_SKELETON_CGAL_OPTIONS}
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${REEB_SKELETON_BUILD_TYPE_UPPER}} -std=c++${CMAKE_CXX_STANDARD} ${REEB_SKELETON_CGAL_OPTIONS}"
        REEB_SKELETON_BENCHMARK_FLAGS)
 
+# Not built by `all` (the normal build and test run): `cmake --build build
+# --target benchmarks` builds them all, as CI does, so that none can rot.
+add_custom_target(benchmarks)
 function(reeb_skeleton_add_benchmark name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} EXCLUDE_FROM_ALL ${ARGN})
+  add_dependencies(benchmarks ${name})
   target_link_libraries(${name} PRIVATE Reeb_skeleton::IO)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
   target_compile_definitions(${name} PRIVATE
@@ -38,13 +42,6 @@ reeb_skeleton_add_benchmark(constriction_table constriction_table.cpp)
 # Every composition of feature points x distance x graph builder, with the
 # stability of the counts under a rigid motion (JSON lines and two tables).
 reeb_skeleton_add_benchmark(variant_benchmark variant_benchmark.cpp)
-# The Princeton measures are benchmark code; their test lives with them.
-if(BUILD_TESTING)
-  find_package(Catch2 2 REQUIRED)
-  add_executable(test_segmentation_metrics test_segmentation_metrics.cpp)
-  target_link_libraries(test_segmentation_metrics PRIVATE Reeb_skeleton::Reeb_skeleton Catch2::Catch2WithMain)
-  add_test(NAME test_segmentation_metrics COMMAND test_segmentation_metrics)
-endif()
 # Reading: our reader against CGAL's, and the shapes that once made it quadratic.
 reeb_skeleton_add_benchmark(read_benchmark read_benchmark.cpp)
 # Feature classification (paper 003) with CGAL's jet fitting and isotropic remeshing as peers.

@@ -3,10 +3,13 @@
 //
 // Renders an ASCII PLY mesh with per-face or per-vertex colours to a PNG:
 // orthographic view, flat Lambert shading, z-buffer, 2x supersampling.
-// Used to make the pictures of doc/feature_classification.md; it needs only
-// zlib (Debian's zlib1g-dev) for the PNG's deflate stream.
+// Used to make the pictures of the manual (scripts/render_figures.sh); it
+// needs only zlib (Debian's zlib1g-dev) for the PNG's deflate stream.  A
+// skeleton in CGAL's polylines format ("n x1 y1 z1 ... xn yn zn" per line,
+// as `reeb_skeleton --polylines` writes it) is drawn over the surface, seen
+// through it, dark on a white halo.
 //
-//   render_ply IN.ply OUT.png [yaw_degrees pitch_degrees [size]]
+//   render_ply IN.ply OUT.png [yaw_degrees pitch_degrees [size [POLYLINES]]]
 //   (build: c++ -O2 -std=c++17 render_ply.cpp -lz -o render_ply)
 
 #include <algorithm>
@@ -144,12 +147,33 @@ void write_png(const std::string& name, int w, int h, const std::vector<unsigned
   chunk(out, "IEND", {});
 }
 
+std::vector<std::vector<V3> > read_polylines(const std::string& name)
+{
+  std::ifstream in(name);
+  std::vector<std::vector<V3> > lines;
+  std::size_t n;
+  while(in >> n) {
+    lines.emplace_back(n);
+    for(V3& x : lines.back()) in >> x[0] >> x[1] >> x[2];
+  }
+  return lines;
+}
+
+// A disc of radius r (pixels of the supersampled image) at (x, y).
+void dot(std::vector<V3>& img, int S, double x, double y, double r, const V3& c)
+{
+  for(int j = int(std::floor(y - r)); j <= int(std::ceil(y + r)); ++j)
+    for(int i = int(std::floor(x - r)); i <= int(std::ceil(x + r)); ++i)
+      if(i >= 0 && j >= 0 && i < S && j < S && (i + 0.5 - x) * (i + 0.5 - x) + (j + 0.5 - y) * (j + 0.5 - y) <= r * r)
+        img[std::size_t(j) * S + i] = c;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   if(argc < 3) {
-    std::cerr << "usage: render_ply IN.ply OUT.png [yaw pitch [size]]\n";
+    std::cerr << "usage: render_ply IN.ply OUT.png [yaw pitch [size [POLYLINES]]]\n";
     return 2;
   }
   const double yaw = (argc > 3 ? std::atof(argv[3]) : 30.) * M_PI / 180.;
@@ -161,11 +185,14 @@ int main(int argc, char** argv)
     return 1;
   }
   // Rotate: yaw about y, then pitch about x; centre and fit.
-  V3 lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
-  for(V3& x : m.p) {
+  auto rotate = [&](V3& x) {
     const double X = std::cos(yaw) * x[0] + std::sin(yaw) * x[2], Z = -std::sin(yaw) * x[0] + std::cos(yaw) * x[2];
     const double Y = std::cos(pitch) * x[1] - std::sin(pitch) * Z, Z2 = std::sin(pitch) * x[1] + std::cos(pitch) * Z;
     x = {{X, Y, Z2}};
+  };
+  V3 lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
+  for(V3& x : m.p) {
+    rotate(x);
     for(int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
   }
   const double scale = 0.92 * S / std::max(hi[0] - lo[0], hi[1] - lo[1]);
@@ -209,6 +236,35 @@ int main(int argc, char** argv)
             c[k] = b[0] * m.vc[m.f[i][0]][k] + b[1] * m.vc[m.f[i][1]][k] + b[2] * m.vc[m.f[i][2]][k];
         img[at] = {{shade * c[0], shade * c[1], shade * c[2]}};
       }
+  }
+  if(argc > 6) {
+    // The skeleton over the surface: a white halo first, then the dark line
+    // and its joints, so that crossings stay readable.
+    std::vector<std::vector<V3> > lines = read_polylines(argv[6]);
+    auto pixel = [&](V3 x) {
+      rotate(x);
+      return V3{{(x[0] - (lo[0] + hi[0]) / 2.) * scale + S / 2., (-(x[1] - (lo[1] + hi[1]) / 2.)) * scale + S / 2., 0.}};
+    };
+    const double r = S / 240.;
+    for(int pass = 0; pass < 2; ++pass) {
+      const V3 colour = pass == 0 ? V3{{1., 1., 1.}} : V3{{0.08, 0.08, 0.08}};
+      const double radius = pass == 0 ? 2. * r : r;
+      for(const auto& line : lines)
+        for(std::size_t i = 0; i + 1 < line.size(); ++i) {
+          const V3 a = pixel(line[i]), b = pixel(line[i + 1]);
+          const int steps = 1 + int(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.5 * r));
+          for(int k = 0; k <= steps; ++k) {
+            const double t = double(k) / steps;
+            dot(img, S, a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), radius, colour);
+          }
+        }
+      for(const auto& line : lines)
+        for(const V3* end : {line.data(), line.data() + line.size() - 1}) {
+          if(line.empty()) break;
+          const V3 e = pixel(*end);
+          dot(img, S, e[0], e[1], 2.2 * radius, colour);
+        }
+    }
   }
   std::vector<unsigned char> rgb(std::size_t(3) * size * size);
   for(int y = 0; y < size; ++y)
