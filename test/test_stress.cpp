@@ -96,7 +96,6 @@ TEST_CASE("stress: every composition of the program on random surfaces of random
   const char* features[] = {"crossed", "tailor"};
   const char* distances[] = {"dijkstra", "heat", "exact", "ring"};
   const char* graphs[] = {"contours", "rings"};
-  std::size_t runs = 0;
   for(int round = 0; round < 2; ++round)
     for(const char* feature : features)
       for(const char* distance : distances)
@@ -129,15 +128,29 @@ TEST_CASE("stress: every composition of the program on random surfaces of random
           CHECK(j["cycles"]["count"] == s.genus);
           const std::size_t nodes = j["nodes"].size(), nv = s.soup.points.size(), nf = s.soup.triangles.size();
           REQUIRE(j["vertex_parts"].size() == nv);
-          for(const json& p : j["vertex_parts"]) CHECK(p.get<std::size_t>() < nodes);
-          const std::string seg = RS::testing::slurp(d + "/s.seg");
-          CHECK(lines_of(seg) == nf);
+          // The parts and the nodes are one partition: each node holds the
+          // vertices whose part it is (boundary nodes hold none).
+          std::vector<std::size_t> held(nodes, 0);
+          for(const json& p : j["vertex_parts"]) {
+            REQUIRE(p.get<std::size_t>() < nodes);
+            ++held[p.get<std::size_t>()];
+          }
+          for(std::size_t n = 0; n < nodes; ++n) CHECK(held[n] == j["nodes"][n]["vertex_count"].get<std::size_t>());
+          // A face belongs to the part of one of its vertices.
+          std::istringstream seg(RS::testing::slurp(d + "/s.seg"));
+          std::size_t faces_read = 0, foreign = 0;
+          for(std::size_t part; seg >> part; ++faces_read) {
+            REQUIRE(faces_read < nf);
+            const auto& t = s.soup.triangles[faces_read];
+            foreign += part != j["vertex_parts"][t[0]] && part != j["vertex_parts"][t[1]] &&
+                       part != j["vertex_parts"][t[2]];
+          }
+          CHECK(faces_read == nf);
+          CHECK(foreign == 0);
           check_ply(RS::testing::slurp(d + "/s.ply"), nv, nf);
           CHECK(lines_of(RS::testing::slurp(d + "/s.txt")) == j["arcs"].size());
           if(refine) CHECK(RS::testing::slurp(d + "/s.csv").rfind("reeb_node,sample,value,raw,filtered,constriction\n", 0) == 0);
-          ++runs;
         }
-  CHECK(runs == 32);
 }
 
 TEST_CASE("stress: random vertex functions and random sources through the graph builders", "[stress][sweep]")
