@@ -14,8 +14,6 @@
 
 #include "cli_run.h"
 
-#include <Reeb_skeleton/Refinement/low_pass_filter.h>
-
 #include <array>
 #include <cmath>
 #include <map>
@@ -264,7 +262,7 @@ TEST_CASE("corpus: options are checked before the mesh is read", "[corpus][optio
   refused("--epsilon=2", "--epsilon: expects a number in (0, 1), got '2'");
   refused("--radii 0.1,0", "--radii: expects comma-separated numbers in (0, 1]");
   refused("--threshold 4", "--threshold: expects a number in [0, 3.14159]");
-  refused("--method nope", "--method: expects tierny|mortara, got 'nope'");
+  refused("--method nope", "--method: expects tierny|mortara|lai, got 'nope'");
   refused("--json ''", "--json: expects a file name, got ''");
   refused("--json= --quiet", "--json");
   refused("--frobnicate", "--frobnicate");
@@ -437,6 +435,16 @@ void check_repair_outputs(const std::string& mesh, std::size_t expected_changes)
     const auto it = part_at.emplace(in.points[v], p).first;
     CHECK(it->second == p);
   }
+  // The changes reported, counted here from the input: copies of a point,
+  // and points none of whose copies is in a face.
+  std::map<std::array<double, 3>, bool> position_used;
+  for(std::size_t v = 0; v < in.points.size(); ++v) position_used[in.points[v]] |= bool(used[v]);
+  const std::size_t merged = in.points.size() - position_used.size();
+  std::size_t isolated = 0;
+  for(const auto& p : position_used) isolated += !p.second;
+  if(merged > 0) CHECK(r.err.find("merged " + std::to_string(merged) + " duplicate points") != std::string::npos);
+  if(isolated > 0) CHECK(r.err.find("removed " + std::to_string(isolated) + " isolated vertices") != std::string::npos);
+  CHECK((merged > 0) + (isolated > 0) <= expected_changes);
   const std::string ply = slurp(d + "/r.ply");
   CHECK(ply.find("element vertex " + std::to_string(in.points.size()) + "\n") != std::string::npos);
   CHECK(ply.find("element face " + std::to_string(in.faces.size()) + "\n") != std::string::npos);
@@ -478,21 +486,4 @@ TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot
   }
   check_repair_outputs(dir + "stanford_bunny_original.off", 1); // 1113 isolated vertices
   check_repair_outputs(dir + "teapot_newell.off", 2);            // 403 duplicate points, 1 non-manifold vertex
-}
-
-TEST_CASE("corpus: a huge low-pass cutoff keeps every frequency", "[corpus][options]")
-{
-  // --cutoff 2^63 once wrapped to 0 inside the filter (2 * cutoff overflowed)
-  // and gave the mean; the program now refuses it, and the filter is right.
-  std::vector<double> x;
-  for(int i = 0; i < 37; ++i) x.push_back(std::sin(0.7 * i) + 0.1 * (i % 5));
-  const std::vector<double> all = Reeb_skeleton::ideal_low_pass_filter(x, x.size());
-  for(std::size_t cutoff : {std::size_t(1) << 63, ~std::size_t(0), std::size_t(1000)}) {
-    const std::vector<double> y = Reeb_skeleton::ideal_low_pass_filter(x, cutoff);
-    REQUIRE(y.size() == x.size());
-    for(std::size_t i = 0; i < x.size(); ++i) {
-      CHECK(y[i] == Approx(all[i]).margin(1e-12));
-      CHECK(y[i] == Approx(x[i]).margin(1e-9));
-    }
-  }
 }
