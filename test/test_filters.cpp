@@ -106,13 +106,17 @@ TEST_CASE("strong minima: deep and prominent minima only", "[filters][minima]")
   dip(60, -0.3, 4.);
   CHECK(strong_minima(g, 0.5, 0.5) == std::vector<std::size_t>{20});
   CHECK(strong_minima(g, 0.2, 0.2) == (std::vector<std::size_t>{20, 60}));
-  // A ripple on the flank of the deep dip: deep enough, not prominent.
+  // A ripple on the flank of the deep dip: a local minimum, deep enough,
+  // not prominent (it rises 0.017 to its left, far below 0.5 of the depth).
   std::vector<double> r = g;
-  r[26] -= 0.02;
-  r[25] += 0.01, r[27] += 0.01;
+  r[26] -= 0.15;
+  REQUIRE(r[26] < r[25]);
+  REQUIRE(r[26] < r[27]);
+  auto has = [](const std::vector<std::size_t>& m, std::size_t t) { return std::find(m.begin(), m.end(), t) != m.end(); };
+  CHECK(has(strong_minima(r, 0.1, 0.), 26)); // deep enough: only its prominence rejects it
   const std::vector<std::size_t> m = strong_minima(r, 0.1, 0.5);
-  CHECK(std::find(m.begin(), m.end(), std::size_t(26)) == m.end());
-  CHECK(std::find(m.begin(), m.end(), std::size_t(20)) != m.end());
+  CHECK(!has(m, 26));
+  CHECK(has(m, 20));
   // Nothing below zero, or a monotone curve: no minimum; the ends never count.
   CHECK(strong_minima(std::vector<double>(50, 0.1), 0.5, 0.5).empty());
   std::vector<double> ramp(50);
