@@ -8,9 +8,11 @@
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
 
+#include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
 #include <Reeb_skeleton/Distance/Exact_geodesic_distance.h>
 #include <Reeb_skeleton/Distance/Heat_method_distance.h>
 #include <Reeb_skeleton/Distance/Ring_distance.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
@@ -146,6 +148,51 @@ TEST_CASE("a sphere and ellipsoids give two feature points and a single branch",
   check(run(spheroid, RS::parameters::distance_policy(std::cref(heat))));
   const RS::Exact_geodesic_distance<Mesh> exact(spheroid);
   check(run(spheroid, RS::parameters::distance_policy(std::cref(exact))));
+}
+
+TEST_CASE("feature points are more than epsilon apart where candidates crowd", "[skeleton][known]")
+{
+  // SPEC step 2: a candidate within epsilon (of the diameter D) of an
+  // accepted point is rejected.  Smooth stars and spheres have one candidate
+  // per extremal region and cannot tell; on this triaxial ellipsoid the
+  // exact distance from one tip has two maxima next to the other tip (see
+  // the case above), so two candidates crowd there.  D is the method's
+  // estimate, never below the eccentricity of its first sweep vertex (the
+  // vertex farthest from the centroid), computed here; 1% of slack covers
+  // a tie between the two tips.
+  const Mesh m = mesh_of(T::geodesic_ellipsoid(2., 1., 0.85, 16));
+  const RS::Exact_geodesic_distance<Mesh> exact(m);
+  std::vector<double> d(num_vertices(m));
+  const auto dmap = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, m));
+  K::Vector_3 c(0., 0., 0.);
+  for(auto v : m.vertices()) c = c + (m.point(v) - CGAL::ORIGIN);
+  const K::Point_3 centroid = CGAL::ORIGIN + c / double(num_vertices(m));
+  Mesh::Vertex_index start = *m.vertices().begin();
+  for(auto v : m.vertices())
+    if(CGAL::squared_distance(m.point(v), centroid) > CGAL::squared_distance(m.point(start), centroid)) start = v;
+  RS::vertex_distances(m, exact, std::vector<Mesh::Vertex_index>{start}, dmap);
+  const double lower_d = 0.99 * *std::max_element(d.begin(), d.end());
+  auto closest_pair = [&](const std::vector<Mesh::Vertex_index>& points) {
+    double closest = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      RS::vertex_distances(m, exact, std::vector<Mesh::Vertex_index>{points[i]}, dmap);
+      for(std::size_t j = 0; j < points.size(); ++j)
+        if(j != i) closest = std::min(closest, d[std::size_t(points[j])]);
+    }
+    return closest;
+  };
+  double crowded = 0.;
+  for(const double epsilon : {0.05, 0.1, 0.2}) {
+    const auto r = RS::enhanced_topological_skeleton(m, RS::parameters::epsilon(epsilon).distance_policy(std::cref(exact)));
+    INFO("epsilon " << epsilon << ": " << r.feature_points.size() << " feature points");
+    REQUIRE(r.feature_points.size() >= 2);
+    const double closest = closest_pair(r.feature_points);
+    CHECK(closest >= epsilon * lower_d);
+    if(epsilon == 0.05) crowded = closest / lower_d;
+  }
+  // The crowd exists: the pair accepted at epsilon 0.05 is closer than 0.1 D,
+  // so at 0.1 the rejection had work to do.
+  CHECK(crowded < 0.1);
 }
 
 TEST_CASE("a star with k arms gives k feature points and k leaves, for every distance policy", "[skeleton][known]")
