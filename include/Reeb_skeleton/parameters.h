@@ -40,7 +40,19 @@
   X(reference_length_t, reference_length, reference_length)                       \
   X(feature_region_map_t, feature_region_map, feature_region_map)                 \
   X(number_of_threads_t, number_of_threads, number_of_threads)                    \
-  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings)
+  X(number_of_blending_rings_t, number_of_blending_rings, number_of_blending_rings) \
+  REEB_SKELETON_SPECTRAL_NAMED_PARAMETERS(X)
+
+// Spectral methods: Laplace-Beltrami eigenpairs, diffusion distance and the
+// kinematic Reeb graph (SPEC section 3; doc/diffusion_distance.md,
+// doc/kinematic_reeb_graph.md).
+#define REEB_SKELETON_SPECTRAL_NAMED_PARAMETERS(X)                              \
+  X(number_of_eigenpairs_t, number_of_eigenpairs, number_of_eigenpairs)          \
+  X(spectral_shift_t, spectral_shift, spectral_shift)                            \
+  X(laplacian_triangulation_t, laplacian_triangulation, laplacian_triangulation) \
+  X(diffusion_time_index_t, diffusion_time_index, diffusion_time_index)          \
+  X(diffusion_time_range_t, diffusion_time_range, diffusion_time_range)          \
+  X(jet_fitting_rings_t, jet_fitting_rings, jet_fitting_rings)
 
 namespace Reeb_skeleton {
 

@@ -1,0 +1,173 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef REEB_SKELETON_DISTANCE_DIFFUSION_DISTANCE_H
+#define REEB_SKELETON_DISTANCE_DIFFUSION_DISTANCE_H
+
+#include <Reeb_skeleton/Spectral/Diffusion_embedding.h>
+#include <Reeb_skeleton/Spectral/Laplace_beltrami_spectrum.h>
+#include <Reeb_skeleton/internal/Distance_policy_interface.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
+#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+namespace internal {
+
+/// The spectral options named in `np` (defaults of `Spectrum_options`).
+template <class NamedParameters>
+Spectrum_options spectrum_options(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Spectrum_options o;
+  o.number_of_eigenpairs = choose_parameter(get_parameter(np, internal_np::number_of_eigenpairs), o.number_of_eigenpairs);
+  o.spectral_shift = choose_parameter(get_parameter(np, internal_np::spectral_shift), o.spectral_shift);
+  o.triangulation = choose_parameter(get_parameter(np, internal_np::laplacian_triangulation), o.triangulation);
+  return o;
+}
+
+/// The diffusion options named in `np`: `diffusion_time_index` (K) and
+/// `diffusion_time_range` (a `std::pair<double, double>` (t1, t2); an end
+/// <= 0 keeps its default).
+template <class NamedParameters>
+Diffusion_options diffusion_options(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Diffusion_options o;
+  o.time_index = choose_parameter(get_parameter(np, internal_np::diffusion_time_index), o.time_index);
+  const std::pair<double, double> range =
+    choose_parameter(get_parameter(np, internal_np::diffusion_time_range), std::make_pair(0., 0.));
+  o.t1 = range.first > 0. ? range.first : 0.;
+  o.t2 = range.second > 0. ? range.second : 0.;
+  return o;
+}
+
+} // namespace internal
+
+/// \ingroup PkgReebSkeletonDistance
+/// Model of `VertexDistancePolicy`: the diffusion distance of SPEC 3.2,
+/// integrated over log t on [t1, t2],
+///
+///   D(x, y) = A sqrt( int_{t1}^{t2} sum_i e^{-lambda_i t} (phi_i(x) - phi_i(y))^2 d(log t) ),
+///
+/// from the smallest `number_of_eigenpairs` eigenpairs of the cotangent
+/// Laplace-Beltrami operator of each connected component (`A` its area, so
+/// that `D` is a length and scales with the mesh; see `Diffusion_embedding`).
+/// `D` is a metric (a Euclidean distance between spectral coordinates); it
+/// is smooth and insensitive to small topological noise (a short cut or a
+/// thin bridge changes it little), which is why the kinematic Reeb graph
+/// uses it.  Open meshes get natural boundary conditions.
+///
+/// The constructor computes the eigenpairs (about 1 s for 100 of them at 8k
+/// vertices); a query from `s` sources costs O(n k s) at most, less with a
+/// radius or several sources (partial sums stop early).  Values at the
+/// sources are exactly 0; +infinity on components without a source, and
+/// beyond `radius`.
+///
+/// Named parameters of the constructor: `vertex_point_map`,
+/// `number_of_eigenpairs` (default 100), `spectral_shift` (0.01),
+/// `laplacian_triangulation` (`Laplacian_triangulation::intrinsic_delaunay`),
+/// `diffusion_time_index` (K = 100) and `diffusion_time_range`
+/// (`std::pair<double, double>`, absolute times overriding t1 and t2).
+///
+/// The object keeps a pointer to `tm`, which must outlive it.  Copies share
+/// the spectrum.
+template <class TriangleMesh>
+class Diffusion_distance
+  : public internal::Distance_policy_interface<Diffusion_distance<TriangleMesh>, TriangleMesh>
+{
+  typedef internal::Distance_policy_interface<Diffusion_distance<TriangleMesh>, TriangleMesh> Base;
+
+public:
+  typedef internal::Mesh_arrays::index index;
+
+  /// Copies the mesh's connectivity and points and computes its spectrum.
+  template <class NamedParameters = parameters::Default_named_parameters>
+  explicit Diffusion_distance(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+    : Base(tm)
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                get_const_property_map(CGAL::vertex_point, tm));
+    const internal::Mesh_arrays a = internal::make_mesh_arrays(tm, vpm, this->vim_);
+    init(a, internal::spectrum_options(np), internal::diffusion_options(np));
+  }
+
+  /// Reuses arrays already built from `tm` with its default vertex index map.
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Diffusion_distance(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+                     const NamedParameters& np = parameters::default_values())
+    : Base(tm)
+  {
+    init(*arrays, internal::spectrum_options(np), internal::diffusion_options(np));
+  }
+
+  /// Uses a spectrum already computed for `tm` (e.g. the current frame of a
+  /// sequence, updated in place by its owner).
+  Diffusion_distance(const TriangleMesh& tm, std::shared_ptr<const Laplace_beltrami_spectrum> spectrum,
+                     const Diffusion_options& options = Diffusion_options())
+    : Base(tm), spectrum_(std::move(spectrum)),
+      embedding_(std::make_shared<const Diffusion_embedding>(*spectrum_, options))
+  {}
+
+  /// Index interface (indices of the default vertex index map).
+  void distances(const std::vector<index>& sources, std::vector<double>& d,
+                 double radius = internal::infinity()) const
+  {
+    const Diffusion_embedding& e = *embedding_;
+    const std::size_t n = std::size_t(spectrum_->number_of_vertices());
+    const index nc = spectrum_->number_of_components();
+    d.assign(n, internal::infinity());
+    // Sources per component, deduplicated and sorted (the result does not
+    // depend on their order).
+    std::vector<std::vector<index> > by_component(nc);
+    for(index s : sources) by_component[e.component(s)].push_back(s);
+    for(auto& s : by_component) {
+      std::sort(s.begin(), s.end());
+      s.erase(std::unique(s.begin(), s.end()), s.end());
+    }
+    const double r2 = radius * radius;
+    for(const Component_spectrum& c : spectrum_->components()) {
+      if(c.vertices.empty()) continue;
+      const std::vector<index>& s = by_component[e.component(c.vertices.front())];
+      if(s.empty()) continue;
+      for(index v : c.vertices) {
+        double best = r2;
+        for(index x : s) best = (std::min)(best, e.squared_distance(v, x, best));
+        if(best < r2) d[v] = std::sqrt(best);
+      }
+      for(index x : s) d[x] = 0.;
+    }
+  }
+
+  const Laplace_beltrami_spectrum& spectrum() const { return *spectrum_; }
+  const std::shared_ptr<const Laplace_beltrami_spectrum>& shared_spectrum() const { return spectrum_; }
+  const Diffusion_embedding& embedding() const { return *embedding_; }
+
+private:
+  void init(const internal::Mesh_arrays& a, const Spectrum_options& so, const Diffusion_options& dof)
+  {
+    std::vector<index> component;
+    const index nc = internal::connected_components(a, component);
+    spectrum_ = std::make_shared<const Laplace_beltrami_spectrum>(a, std::move(component), nc, so);
+    embedding_ = std::make_shared<const Diffusion_embedding>(*spectrum_, dof);
+  }
+
+  std::shared_ptr<const Laplace_beltrami_spectrum> spectrum_;
+  std::shared_ptr<const Diffusion_embedding> embedding_;
+};
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_DISTANCE_DIFFUSION_DISTANCE_H

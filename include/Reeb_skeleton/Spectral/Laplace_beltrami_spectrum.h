@@ -1,0 +1,136 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The smallest eigenpairs of the Laplace-Beltrami operator of every
+// connected component of a mesh, recomputable for new vertex positions of
+// the same connectivity (the frames of a mesh sequence) with the symbolic
+// factorisations kept.
+
+#ifndef REEB_SKELETON_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H
+#define REEB_SKELETON_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H
+
+#include <Reeb_skeleton/Spectral/Cotangent_laplacian.h>
+#include <Reeb_skeleton/Spectral/Shift_invert_eigensolver.h>
+#include <Reeb_skeleton/exceptions.h>
+#include <Reeb_skeleton/internal/Mesh_arrays.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonSpectral
+/// Options of `Laplace_beltrami_spectrum`.
+struct Spectrum_options
+{
+  /// Eigenpairs per connected component, the constant one included (named
+  /// parameter `number_of_eigenpairs`); a component with fewer vertices gets
+  /// as many as it has vertices.
+  std::size_t number_of_eigenpairs = 100;
+  /// Shift of the shift-and-invert solver as a scale-free number: sigma =
+  /// -spectral_shift / area of the component (named parameter
+  /// `spectral_shift`).  Must be > 0; small compared with lambda_2 * area
+  /// (8 pi on a sphere, about 10-20 on an animal), so that the wanted
+  /// eigenvalues stay well separated after the transform.
+  double spectral_shift = 0.01;
+  /// Triangulation the cotangent weights are computed on (named parameter
+  /// `laplacian_triangulation`).
+  Laplacian_triangulation triangulation = Laplacian_triangulation::intrinsic_delaunay;
+  Eigensolver_options solver;
+};
+
+/// \ingroup PkgReebSkeletonSpectral
+/// Eigenpairs of one connected component, on its local numbering
+/// (local vertex `i` is the vertex index `vertices[i]`).
+struct Component_spectrum
+{
+  std::vector<std::int32_t> vertices; ///< local -> vertex index, increasing
+  Eigen::VectorXd mass;               ///< lumped mass (vertex areas), local
+  double area = 0.;                   ///< of the component
+  Eigenpairs eigenpairs;              ///< lambda_1 = 0 first; vectors M-orthonormal
+};
+
+/// \ingroup PkgReebSkeletonSpectral
+/// The `k` smallest eigenpairs of `S phi = lambda M phi` on every connected
+/// component (`cotangent_laplacians()`), by `Shift_invert_eigensolver`, one
+/// solver per component kept by the object: `update()` with new points of
+/// the same connectivity reuses their orderings and symbolic factorisations.
+class Laplace_beltrami_spectrum
+{
+public:
+  typedef std::int32_t index;
+
+  /// Computes the spectrum of `a` (components given by `component`, numbered
+  /// 0 .. `number_of_components - 1`).  Throws `Bad_input` with
+  /// `invalid_parameter` on a bad option.
+  Laplace_beltrami_spectrum(const internal::Mesh_arrays& a, std::vector<index> component, index number_of_components,
+                            const Spectrum_options& options = Spectrum_options())
+    : options_(options), component_(std::move(component)), number_of_components_(number_of_components),
+      number_of_vertices_(a.number_of_real_vertices)
+  {
+    if(options_.number_of_eigenpairs < 2)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "number_of_eigenpairs must be at least 2, got " + std::to_string(options_.number_of_eigenpairs));
+    if(!(options_.spectral_shift > 0.))
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "spectral_shift must be > 0, got " + std::to_string(options_.spectral_shift));
+    for(index c = 0; c < number_of_components_; ++c) solvers_.emplace_back(options_.solver);
+    update(a);
+  }
+
+  /// Recomputes every eigenpair for the points of `a`, whose connectivity
+  /// must be the one given to the constructor (checked by vertex and
+  /// halfedge counts; a full check is `same_connectivity()`'s job).
+  void update(const internal::Mesh_arrays& a)
+  {
+    if(index(component_.size()) != a.number_of_vertices || number_of_vertices_ != a.number_of_real_vertices)
+      throw Bad_input(Input_problem::invalid_parameter, "Laplace_beltrami_spectrum::update: the mesh has " +
+                                                          std::to_string(a.number_of_real_vertices) +
+                                                          " vertices, not the connectivity of the spectrum");
+    std::vector<Cotangent_laplacian> L =
+      cotangent_laplacians(a, component_, number_of_components_, options_.triangulation);
+    components_.resize(L.size());
+    flips_ = L.empty() ? 0 : L.front().flips;
+    for(std::size_t c = 0; c < L.size(); ++c) {
+      Component_spectrum& s = components_[c];
+      s.vertices = std::move(L[c].vertices);
+      s.mass = std::move(L[c].mass);
+      s.area = L[c].area;
+      const double sigma = -options_.spectral_shift / s.area;
+      s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs);
+    }
+    ++updates_;
+  }
+
+  const std::vector<Component_spectrum>& components() const { return components_; }
+  /// Number of (real) vertices of the mesh.
+  index number_of_vertices() const { return number_of_vertices_; }
+  /// Component of each vertex (real vertices first, as in `Mesh_arrays`).
+  const std::vector<index>& component() const { return component_; }
+  index number_of_components() const { return number_of_components_; }
+  const Spectrum_options& options() const { return options_; }
+  /// Intrinsic Delaunay flips of the last update.
+  std::size_t number_of_flips() const { return flips_; }
+  /// Symbolic analyses over all components and updates (one per component
+  /// if the pattern never grew).
+  std::size_t number_of_analyses() const
+  {
+    std::size_t n = 0;
+    for(const Shift_invert_eigensolver& s : solvers_) n += s.number_of_analyses();
+    return n;
+  }
+
+private:
+  Spectrum_options options_;
+  std::vector<index> component_;
+  index number_of_components_;
+  index number_of_vertices_;
+  std::vector<Shift_invert_eigensolver> solvers_;
+  std::vector<Component_spectrum> components_;
+  std::size_t flips_ = 0, updates_ = 0;
+};
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H

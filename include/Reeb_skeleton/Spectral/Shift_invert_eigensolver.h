@@ -1,0 +1,256 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The smallest eigenpairs of S phi = lambda M phi (S symmetric positive
+// semi-definite and sparse, M diagonal positive) by Spectra's
+// shift-and-invert Lanczos solver (`SymGEigsShiftSolver`), with the sparse
+// Cholesky factorisation of S - sigma M kept between calls.
+//
+// Why not Spectra's own `SymShiftInvert` operator: it factors S - sigma M
+// with `SparseLU` (a general unsymmetric LU) and repeats the whole analysis
+// on every call.  S - sigma M is symmetric positive definite for sigma < 0,
+// so a Cholesky (`SimplicialLDLT`) is enough; and frames of a mesh sequence
+// share their connectivity, so the fill-reducing ordering and the symbolic
+// factorisation are computed once and only the numeric factorisation is
+// redone per frame.
+
+#ifndef REEB_SKELETON_SPECTRAL_SHIFT_INVERT_EIGENSOLVER_H
+#define REEB_SKELETON_SPECTRAL_SHIFT_INVERT_EIGENSOLVER_H
+
+#include <Reeb_skeleton/exceptions.h>
+
+#include <CGAL/assertions.h>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonSpectral
+/// Eigenpairs of a generalised problem, by increasing eigenvalue; the
+/// eigenvectors (columns) are M-orthonormal.
+struct Eigenpairs
+{
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  std::size_t restarts = 0;   ///< Lanczos restarts (0 with the dense solver)
+  std::size_t solves = 0;     ///< applications of (S - sigma M)^-1
+  bool dense = false;         ///< solved by Eigen's dense solver (small matrices)
+};
+
+/// \ingroup PkgReebSkeletonSpectral
+/// Options of `Shift_invert_eigensolver::solve()`.
+struct Eigensolver_options
+{
+  /// Lanczos basis size; 0 chooses `min(n, 2 k + 1)`, Spectra's advice.
+  std::size_t basis_size = 0;
+  /// Spectra's relative convergence tolerance on the Ritz values.
+  double tolerance = 1e-10;
+  /// Restarts before giving up.
+  std::size_t max_restarts = 1000;
+  /// Problems of at most this many rows are solved densely (Eigen's
+  /// `GeneralizedSelfAdjointEigenSolver`), and so are those where `k` comes
+  /// close to `n`, which the Lanczos solver cannot do.
+  std::size_t dense_limit = 400;
+};
+
+namespace internal {
+
+/// A fixed pseudo-random start vector (splitmix64 of the row index): the same
+/// on every platform, so that runs are reproducible; random so that it has a
+/// component along every eigenvector (a smooth vector may miss a symmetry
+/// class entirely).
+inline Eigen::VectorXd lanczos_start_vector(Eigen::Index n)
+{
+  Eigen::VectorXd v(n);
+  for(Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t z = std::uint64_t(i) + 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    v[i] = double(z >> 11) * (1. / 9007199254740992.) - 0.5;
+  }
+  return v;
+}
+
+/// Spectra's B operator for a diagonal B.
+struct Diagonal_product
+{
+  typedef double Scalar;
+  const Eigen::VectorXd* diagonal;
+  Eigen::Index rows() const { return diagonal->size(); }
+  Eigen::Index cols() const { return diagonal->size(); }
+  void perform_op(const double* x, double* y) const
+  {
+    Eigen::Map<const Eigen::VectorXd> xv(x, rows());
+    Eigen::Map<Eigen::VectorXd>(y, rows()) = diagonal->cwiseProduct(xv);
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgReebSkeletonSpectral
+/// Computes the `k` smallest eigenpairs of `S phi = lambda M phi` (S sparse
+/// symmetric positive semi-definite, M a positive diagonal) by shift and
+/// invert about a shift `sigma < 0`, so that S - sigma M is positive definite
+/// (a zero shift makes it singular: S 1 = 0).
+///
+/// The object keeps the ordering and symbolic factorisation of the last
+/// pattern it saw.  A later matrix whose pattern is contained in it (the
+/// next frame of a sequence; a frame whose intrinsic Delaunay flips created
+/// no new edge) is scattered into that pattern and only factored
+/// numerically; otherwise the analysis is redone on the union of both
+/// patterns, so that the pattern grows to cover a whole sequence.
+class Shift_invert_eigensolver
+{
+public:
+  typedef Eigen::SparseMatrix<double> Sparse_matrix;
+
+  explicit Shift_invert_eigensolver(const Eigensolver_options& options = Eigensolver_options())
+    : options_(options), ldlt_(new Ldlt)
+  {}
+
+  /// The `k` smallest eigenpairs (fewer if the matrix has fewer rows).
+  /// Throws `Bad_input` if the factorisation fails (S not positive
+  /// semi-definite) or the solver does not converge.
+  Eigenpairs solve(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma, std::size_t k)
+  {
+    const Eigen::Index n = S.rows();
+    Eigenpairs r;
+    k = (std::min)(k, std::size_t(n));
+    if(k == 0) return r;
+    if(std::size_t(n) <= options_.dense_limit || 2 * k + 1 > std::size_t(n)) return dense(S, mass, k);
+
+    factor(S, mass, sigma);
+    Factored_op op{this, sigma};
+    internal::Diagonal_product mop{&mass};
+    const std::size_t ncv = options_.basis_size ? options_.basis_size : (std::min)(std::size_t(n), 2 * k + 1);
+    Spectra::SymGEigsShiftSolver<Factored_op, internal::Diagonal_product, Spectra::GEigsMode::ShiftInvert>
+      eigs(op, mop, Eigen::Index(k), Eigen::Index((std::max)(ncv, k + 1)), sigma);
+    const Eigen::VectorXd start = internal::lanczos_start_vector(n);
+    eigs.init(start.data());
+    eigs.compute(Spectra::SortRule::LargestMagn, Eigen::Index(options_.max_restarts), options_.tolerance,
+                 Spectra::SortRule::SmallestAlge);
+    if(eigs.info() != Spectra::CompInfo::Successful)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "the Laplace-Beltrami eigensolver did not converge for " + std::to_string(k) +
+                        " eigenpairs of a component of " + std::to_string(n) + " vertices");
+    r.values = eigs.eigenvalues();
+    r.vectors = eigs.eigenvectors();
+    r.restarts = std::size_t(eigs.num_iterations());
+    r.solves = std::size_t(eigs.num_operations());
+    return r;
+  }
+
+  /// Full symbolic analyses done so far (one per new pattern).
+  std::size_t number_of_analyses() const { return analyses_; }
+  /// Numeric factorisations done so far (one per sparse solve).
+  std::size_t number_of_factorizations() const { return factorizations_; }
+
+private:
+  struct Factored_op
+  {
+    typedef double Scalar;
+    const Shift_invert_eigensolver* solver;
+    double sigma;
+    Eigen::Index rows() const { return solver->pattern_.rows(); }
+    Eigen::Index cols() const { return solver->pattern_.cols(); }
+    void set_shift(double s)
+    {
+      // `solve()` factored S - sigma M already; Spectra passes the same shift.
+      CGAL_assertion(s == sigma);
+      (void)s;
+    }
+    void perform_op(const double* x, double* y) const
+    {
+      Eigen::Map<const Eigen::VectorXd> xv(x, rows());
+      Eigen::Map<Eigen::VectorXd>(y, rows()) = solver->ldlt_->solve(xv);
+    }
+  };
+
+  // Whether every stored entry of `S` is in `pattern_`.
+  bool in_pattern(const Sparse_matrix& S) const
+  {
+    if(!analysed_ || S.rows() != pattern_.rows()) return false;
+    for(Eigen::Index j = 0; j < S.outerSize(); ++j) {
+      Sparse_matrix::InnerIterator p(pattern_, j);
+      for(Sparse_matrix::InnerIterator s(S, j); s; ++s) {
+        while(p && p.index() < s.index()) ++p;
+        if(!p || p.index() != s.index()) return false;
+      }
+    }
+    return true;
+  }
+
+  void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  {
+    if(!in_pattern(S)) {
+      if(analysed_ && S.rows() == pattern_.rows()) {
+        Sparse_matrix u = pattern_ + S; // union of the patterns
+        pattern_ = u;
+      } else {
+        pattern_ = S;
+      }
+      pattern_.makeCompressed();
+      ldlt_->analyzePattern(pattern_);
+      analysed_ = true;
+      ++analyses_;
+    }
+    // Scatter S - sigma M into the analysed pattern (its other entries are 0).
+    for(Eigen::Index j = 0; j < pattern_.outerSize(); ++j) {
+      Sparse_matrix::InnerIterator s(S, j);
+      for(Sparse_matrix::InnerIterator p(pattern_, j); p; ++p) {
+        double v = 0.;
+        if(s && s.index() == p.index()) v = s.value(), ++s;
+        if(p.index() == j) v -= sigma * mass[j];
+        p.valueRef() = v;
+      }
+    }
+    ldlt_->factorize(pattern_);
+    ++factorizations_;
+    if(ldlt_->info() != Eigen::Success)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "the shifted Laplace-Beltrami matrix of a component of " + std::to_string(S.rows()) +
+                        " vertices cannot be factored (not positive definite)");
+  }
+
+  Eigenpairs dense(const Sparse_matrix& S, const Eigen::VectorXd& mass, std::size_t k) const
+  {
+    const Eigen::MatrixXd A = Eigen::MatrixXd(S);
+    const Eigen::MatrixXd B = Eigen::MatrixXd(mass.asDiagonal());
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(A, B);
+    if(es.info() != Eigen::Success)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "the dense Laplace-Beltrami eigensolver failed on a component of " +
+                        std::to_string(S.rows()) + " vertices");
+    Eigenpairs r;
+    r.values = es.eigenvalues().head(Eigen::Index(k));
+    r.vectors = es.eigenvectors().leftCols(Eigen::Index(k));
+    r.dense = true;
+    return r;
+  }
+
+  Eigensolver_options options_;
+  Sparse_matrix pattern_;
+  typedef Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower> Ldlt;
+  std::unique_ptr<Ldlt> ldlt_; // Eigen's solvers cannot be copied nor moved
+  bool analysed_ = false;
+  std::size_t analyses_ = 0, factorizations_ = 0;
+};
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_SPECTRAL_SHIFT_INVERT_EIGENSOLVER_H
