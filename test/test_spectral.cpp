@@ -114,3 +114,157 @@ TEST_CASE("Sphere: the first 100 area-normalised eigenvalues are l(l+1)", "[spec
     CHECK((G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff() <= 1e-8);
   }
 }
+
+namespace {
+
+// Latitude-longitude sphere with few meridians and many parallels: long
+// thin triangles whose angle opposite the diagonal is about 165 degrees.
+RT::Soup obtuse_sphere(std::size_t meridians, std::size_t parallels)
+{
+  RT::Soup s;
+  s.points.emplace_back(0, 0, -1);
+  for(std::size_t j = 1; j < parallels; ++j) {
+    const double theta = pi * double(j) / double(parallels);
+    for(std::size_t i = 0; i < meridians; ++i) {
+      const double phi = 2. * pi * (double(i) + 0.5 * double(j % 2)) / double(meridians);
+      s.points.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta));
+    }
+  }
+  s.points.emplace_back(0, 0, 1);
+  const std::size_t top = s.points.size() - 1;
+  auto id = [&](std::size_t j, std::size_t i) { return 1 + (j - 1) * meridians + i % meridians; };
+  for(std::size_t i = 0; i < meridians; ++i) s.triangles.push_back({{0, id(1, i + 1), id(1, i)}});
+  for(std::size_t j = 1; j + 1 < parallels; ++j)
+    for(std::size_t i = 0; i < meridians; ++i) {
+      if(j % 2 == 1) {
+        s.triangles.push_back({{id(j, i), id(j, i + 1), id(j + 1, i)}});
+        s.triangles.push_back({{id(j, i + 1), id(j + 1, i + 1), id(j + 1, i)}});
+      } else {
+        s.triangles.push_back({{id(j, i), id(j + 1, i + 1), id(j + 1, i)}});
+        s.triangles.push_back({{id(j, i), id(j, i + 1), id(j + 1, i + 1)}});
+      }
+    }
+  for(std::size_t i = 0; i < meridians; ++i) s.triangles.push_back({{top, id(parallels - 1, i), id(parallels - 1, i + 1)}});
+  return s;
+}
+
+double worst_sphere_error(const RS::Laplace_beltrami_spectrum& spectrum, int max_l)
+{
+  const RS::Component_spectrum& c = spectrum.components()[0];
+  double worst = 0.;
+  std::size_t i = 1;
+  for(int l = 1; l <= max_l; ++l)
+    for(int m = -l; m <= l; ++m, ++i)
+      worst = (std::max)(worst, std::abs(c.eigenpairs.values[Eigen::Index(i)] * c.area / (4. * pi) / (l * (l + 1.)) - 1.));
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("Intrinsic Delaunay: non-negative weights, same area, better spectrum on obtuse triangles", "[spectral]")
+{
+  const RT::Soup soup = obtuse_sphere(12, 60);
+  REQUIRE(RT::is_closed_manifold(soup));
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(soup);
+  Spectrum_of s(m);
+  const RS::Cotangent_laplacian input =
+    RS::cotangent_laplacians(s.arrays, s.component, s.nc, RS::Laplacian_triangulation::input)[0];
+  const RS::Cotangent_laplacian idt =
+    RS::cotangent_laplacians(s.arrays, s.component, s.nc, RS::Laplacian_triangulation::intrinsic_delaunay)[0];
+  CHECK(idt.flips > 100);
+  CHECK(idt.delaunay);
+  auto min_offdiagonal = [](const Eigen::SparseMatrix<double>& S) {
+    double w = std::numeric_limits<double>::infinity();
+    for(Eigen::Index j = 0; j < S.outerSize(); ++j)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(S, j); it; ++it)
+        if(it.row() != it.col()) w = (std::min)(w, -it.value());
+    return w;
+  };
+  CHECK(min_offdiagonal(input.stiffness) < -1.);        // the input has strongly negative weights
+  CHECK(min_offdiagonal(idt.stiffness) >= -1e-12);      // none after the flips
+  // The flips keep the surface: the same total area (up to rounding), and
+  // S 1 = 0, S symmetric, on both.
+  CHECK(idt.area == Approx(RT::soup_area(soup)).epsilon(1e-12));
+  for(const RS::Cotangent_laplacian* L : {&input, &idt}) {
+    const Eigen::VectorXd one = Eigen::VectorXd::Ones(L->stiffness.rows());
+    CHECK((L->stiffness * one).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK((Eigen::SparseMatrix<double>(L->stiffness.transpose()) - L->stiffness).norm() < 1e-12);
+    CHECK(L->mass.minCoeff() > 0.);
+  }
+  // The spectrum: the Delaunay one is much closer to l(l+1) (l <= 5).
+  RS::Spectrum_options o;
+  o.number_of_eigenpairs = 36;
+  o.triangulation = RS::Laplacian_triangulation::input;
+  const double e_input = worst_sphere_error(RS::Laplace_beltrami_spectrum(s.arrays, s.component, s.nc, o), 5);
+  o.triangulation = RS::Laplacian_triangulation::intrinsic_delaunay;
+  const double e_idt = worst_sphere_error(RS::Laplace_beltrami_spectrum(s.arrays, s.component, s.nc, o), 5);
+  INFO("worst relative eigenvalue error, l <= 5: input " << e_input << ", intrinsic Delaunay " << e_idt);
+  CHECK(e_idt < 0.5 * e_input);
+}
+
+TEST_CASE("Log-time heat integral: closed form through E1 against quadrature", "[spectral]")
+{
+  for(double lambda : {0.01, 0.7, 3., 250.})
+    for(auto range : {std::make_pair(0.001, 0.5), std::make_pair(0.2, 40.)}) {
+      const double t1 = range.first, t2 = range.second;
+      // Composite Simpson on u = log t.
+      const int n = 20000;
+      const double a = std::log(t1), b = std::log(t2), h = (b - a) / n;
+      double q = 0.;
+      for(int i = 0; i <= n; ++i) {
+        const double w = (i == 0 || i == n) ? 1. : (i % 2 ? 4. : 2.);
+        q += w * std::exp(-lambda * std::exp(a + i * h));
+      }
+      q *= h / 3.;
+      CHECK(RS::log_time_heat_weight(lambda, t1, t2) == Approx(q).epsilon(1e-9).margin(1e-300));
+    }
+  CHECK(RS::log_time_heat_weight(1e4, 1., 2.) == 0.); // underflow is 0, not an error
+}
+
+TEST_CASE("Shift-invert eigensolver: agrees with the dense solver, reuses its analysis", "[spectral]")
+{
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(8, 0.3, 3)); // 642 vertices
+  Spectrum_of s(m);
+  const RS::Cotangent_laplacian L = RS::cotangent_laplacians(s.arrays, s.component, s.nc)[0];
+  const double sigma = -0.01 / L.area;
+  RS::Eigensolver_options lanczos, dense;
+  lanczos.dense_limit = 0;
+  dense.dense_limit = 100000;
+  RS::Shift_invert_eigensolver a(lanczos), b(dense);
+  const RS::Eigenpairs ea = a.solve(L.stiffness, L.mass, sigma, 40);
+  const RS::Eigenpairs eb = b.solve(L.stiffness, L.mass, sigma, 40);
+  CHECK_FALSE(ea.dense);
+  CHECK(eb.dense);
+  REQUIRE(ea.values.size() == 40);
+  REQUIRE(eb.values.size() == 40);
+  for(Eigen::Index i = 1; i < 40; ++i) CHECK(ea.values[i] == Approx(eb.values[i]).epsilon(1e-9));
+
+  // The same matrix again: no new analysis, bit-identical eigenpairs.
+  const RS::Eigenpairs again = a.solve(L.stiffness, L.mass, sigma, 40);
+  CHECK(a.number_of_analyses() == 1);
+  CHECK(a.number_of_factorizations() == 2);
+  CHECK(again.values == ea.values);
+  CHECK(again.vectors == ea.vectors);
+
+  // Another frame of the same connectivity (input triangulation: a pattern
+  // inside the first one) is only factored numerically, and gives what a
+  // fresh solver gives (to rounding: the orderings differ).
+  Surface_mesh moved = m;
+  RT::apply_affine(moved, RT::shear_matrix(0.3, 0.1), K::Vector_3(0, 0, 0));
+  Spectrum_of s2(moved);
+  const RS::Cotangent_laplacian L2 =
+    RS::cotangent_laplacians(s2.arrays, s2.component, s2.nc, RS::Laplacian_triangulation::input)[0];
+  const RS::Eigenpairs e2 = a.solve(L2.stiffness, L2.mass, -0.01 / L2.area, 40);
+  CHECK(a.number_of_analyses() == 1);
+  RS::Shift_invert_eigensolver fresh(lanczos);
+  const RS::Eigenpairs e2_fresh = fresh.solve(L2.stiffness, L2.mass, -0.01 / L2.area, 40);
+  for(Eigen::Index i = 1; i < 40; ++i) CHECK(e2_fresh.values[i] == Approx(e2.values[i]).epsilon(1e-10));
+  // A pattern with new entries is analysed once more, on the union; the
+  // first pattern is then contained in it.
+  const RS::Cotangent_laplacian L3 = RS::cotangent_laplacians(s2.arrays, s2.component, s2.nc)[0];
+  REQUIRE(L3.flips > 0);
+  a.solve(L3.stiffness, L3.mass, -0.01 / L3.area, 40);
+  CHECK(a.number_of_analyses() == 2);
+  a.solve(L.stiffness, L.mass, sigma, 40);
+  CHECK(a.number_of_analyses() == 2);
+}
