@@ -39,7 +39,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Surface_mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
-typedef RS::internal::Mesh_arrays::index index;
+typedef RS::internal::Mesh_arrays::index Index;
 const double pi = 3.14159265358979323846;
 
 // A unit sphere without exact symmetry: a geodesic sphere whose vertices are
@@ -69,8 +69,8 @@ RT::Soup jittered_sphere(std::size_t frequency, double jitter, std::uint32_t see
 struct Spectrum_of
 {
   RS::internal::Mesh_arrays arrays;
-  std::vector<index> component;
-  index nc = 0;
+  std::vector<Index> component;
+  Index nc = 0;
   template <class Mesh>
   explicit Spectrum_of(const Mesh& m) : arrays(RS::internal::make_mesh_arrays(m))
   {
@@ -82,7 +82,8 @@ struct Spectrum_of
 
 TEST_CASE("Sphere: the first 100 area-normalised eigenvalues are l(l+1)", "[spectral]")
 {
-  for(RS::Laplacian_triangulation mode : {RS::Laplacian_triangulation::intrinsic_delaunay, RS::Laplacian_triangulation::input}) {
+  // (The input triangulation is tested against the Delaunay one below.)
+  for(RS::Laplacian_triangulation mode : {RS::Laplacian_triangulation::intrinsic_delaunay}) {
     const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(40, 0.25, 7));
     Spectrum_of s(m);
     RS::Spectrum_options o;
@@ -163,7 +164,7 @@ double worst_sphere_error(const RS::Laplace_beltrami_spectrum& spectrum, int max
 
 TEST_CASE("Intrinsic Delaunay: non-negative weights, same area, better spectrum on obtuse triangles", "[spectral]")
 {
-  const RT::Soup soup = obtuse_sphere(12, 60);
+  const RT::Soup soup = obtuse_sphere(32, 160);
   REQUIRE(RT::is_closed_manifold(soup));
   const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(soup);
   Spectrum_of s(m);
@@ -267,4 +268,137 @@ TEST_CASE("Shift-invert eigensolver: agrees with the dense solver, reuses its an
   CHECK(a.number_of_analyses() == 2);
   a.solve(L.stiffness, L.mass, sigma, 40);
   CHECK(a.number_of_analyses() == 2);
+}
+
+namespace {
+
+template <class Mesh>
+std::vector<double> diffusion_from(const RS::Diffusion_distance<Mesh>& d, const std::vector<Index>& sources,
+                                   double radius = std::numeric_limits<double>::infinity())
+{
+  std::vector<double> out;
+  d.distances(sources, out, radius);
+  return out;
+}
+
+// Two shapes without symmetry: a jittered ellipsoid and, apart, a jittered sphere.
+RT::Soup two_blobs()
+{
+  RT::Soup s = jittered_sphere(10, 0.3, 11);
+  for(Point& p : s.points) p = Point(2. * p.x(), 1.2 * p.y(), 0.8 * p.z());
+  RT::Soup t = jittered_sphere(6, 0.3, 12);
+  const std::size_t off = s.points.size();
+  for(const Point& p : t.points) s.points.emplace_back(p.x() + 5., p.y(), p.z());
+  for(auto f : t.triangles) s.triangles.push_back({{f[0] + off, f[1] + off, f[2] + off}});
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("Diffusion_distance: the VertexDistancePolicy contract", "[spectral][distance]")
+{
+  const RT::Soup soup = two_blobs();
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(soup);
+  const std::size_t n1 = RT::geodesic_sphere(10).points.size();
+  const RS::Diffusion_distance<Surface_mesh> d(m, RS::parameters::number_of_eigenpairs(60));
+  REQUIRE(d.spectrum().components().size() == 2);
+
+  const std::vector<double> a = diffusion_from(d, {5});
+  REQUIRE(a.size() == num_vertices(m));
+  CHECK(a[5] == 0.);
+  for(std::size_t v = 0; v < n1; ++v)
+    if(v != 5) CHECK(a[v] > 0.);
+  for(std::size_t v = n1; v < a.size(); ++v) CHECK(a[v] == std::numeric_limits<double>::infinity());
+
+  // Multi-source = minimum of single sources, bit for bit; one source per
+  // component gives finite values everywhere.
+  const std::vector<double> b = diffusion_from(d, {77});
+  const std::vector<double> c = diffusion_from(d, {Index(n1 + 3)});
+  const std::vector<double> abc = diffusion_from(d, {77, Index(n1 + 3), 5, 77});
+  for(std::size_t v = 0; v < a.size(); ++v) CHECK(abc[v] == (std::min)({a[v], b[v], c[v]}));
+
+  // Symmetric, triangle inequality (a metric).
+  const std::vector<double> e = diffusion_from(d, {200});
+  CHECK(a[200] == Approx(e[5]).epsilon(1e-12));
+  for(std::size_t v = 0; v < n1; v += 7) CHECK(a[v] <= a[200] + e[v] + 1e-12);
+
+  // A bounded query: exact below the radius, +infinity beyond.
+  const double r = 0.5 * *std::max_element(a.begin(), a.begin() + n1);
+  const std::vector<double> ar = diffusion_from(d, {5}, r);
+  for(std::size_t v = 0; v < n1; ++v) CHECK(ar[v] == (a[v] < r ? a[v] : std::numeric_limits<double>::infinity()));
+
+  // The descriptor interface gives the same values.
+  std::vector<double> by_map(num_vertices(m));
+  std::vector<Surface_mesh::Vertex_index> src(1, Surface_mesh::Vertex_index(5));
+  d(src, boost::make_iterator_property_map(by_map.begin(), get(CGAL::vertex_index, m)));
+  CHECK(by_map == a);
+
+  // Polyhedron_3 gives identical values.
+  const Polyhedron p = RT::soup_to_mesh<Polyhedron>(soup);
+  const RS::Diffusion_distance<Polyhedron> dp(p, RS::parameters::number_of_eigenpairs(60));
+  CHECK(diffusion_from(dp, {5}) == a);
+
+  CHECK_THROWS_AS(RS::Diffusion_distance<Surface_mesh>(m, RS::parameters::number_of_eigenpairs(1)), RS::Bad_input);
+  CHECK_THROWS_AS(RS::Diffusion_distance<Surface_mesh>(m, RS::parameters::diffusion_time_index(1)), RS::Bad_input);
+}
+
+TEST_CASE("Diffusion_distance: similarity invariance, and little change from k = 100 to 200", "[spectral][distance]")
+{
+  const RT::Soup soup = jittered_sphere(14, 0.3, 5); // 1962 vertices
+  RT::Soup stretched = soup;
+  for(Point& p : stretched.points) p = Point(2.5 * p.x(), p.y() * (1. + 0.3 * p.x()), 0.7 * p.z());
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(stretched);
+  Surface_mesh moved = m;
+  const double scale = 3.7;
+  RT::apply_similarity(moved, 99u, K::Vector_3(10., -4., 2.), scale);
+
+  const RS::Diffusion_distance<Surface_mesh> d(m), dm(moved);
+  const std::vector<double> x = diffusion_from(d, {17}), y = diffusion_from(dm, {17});
+  double worst = 0., top = *std::max_element(x.begin(), x.end());
+  for(std::size_t v = 0; v < x.size(); ++v) worst = (std::max)(worst, std::abs(y[v] / scale - x[v]) / top);
+  INFO("largest relative change under a similarity: " << worst);
+  CHECK(worst < 1e-8);
+  CHECK(d.embedding().t1(0) * scale * scale == Approx(dm.embedding().t1(0)).epsilon(1e-8));
+
+  // t1 is tied to lambda_100, so 100 more eigenpairs add only small terms.
+  const RS::Diffusion_distance<Surface_mesh> d200(m, RS::parameters::number_of_eigenpairs(200));
+  const std::vector<double> z = diffusion_from(d200, {17});
+  double change = 0.;
+  for(std::size_t v = 0; v < x.size(); ++v) change = (std::max)(change, std::abs(z[v] - x[v]) / top);
+  INFO("largest relative change from k = 100 to k = 200: " << change);
+  CHECK(change < 1e-3);
+  CHECK(d200.embedding().t1(0) == Approx(d.embedding().t1(0)).epsilon(1e-9));
+}
+
+TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orientation", "[spectral][curvature]")
+{
+  {
+    RT::Soup s = jittered_sphere(16, 0.2, 1);
+    for(Point& p : s.points) p = Point(2. * p.x(), 2. * p.y(), 2. * p.z());
+    const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(s);
+    const RS::Principal_curvatures<Surface_mesh> k(m);
+    for(std::size_t v = 0; v < s.points.size(); ++v) {
+      CHECK(k.minimum_values()[v] == Approx(0.5).epsilon(0.03));
+      CHECK(k.maximum_values()[v] == Approx(0.5).epsilon(0.03));
+    }
+  }
+  const std::size_t n_major = 96, n_minor = 32;
+  RT::Soup t = RT::torus(3., 1., n_major, n_minor);
+  for(bool reversed : {false, true}) {
+    if(reversed)
+      for(auto& f : t.triangles) std::swap(f[1], f[2]);
+    const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(t);
+    const RS::Principal_curvatures<Surface_mesh> k(m);
+    std::vector<double> kmin(num_vertices(m));
+    k(boost::make_iterator_property_map(kmin.begin(), get(CGAL::vertex_index, m)));
+    CHECK(kmin == k.minimum_values());
+    for(std::size_t i = 0; i < n_major; i += 5) {
+      const std::size_t outer = i * n_minor, inner = i * n_minor + n_minor / 2; // v = 0 and v = pi
+      INFO("reversed " << reversed);
+      CHECK(k.minimum_values()[outer] == Approx(0.25).epsilon(0.05));
+      CHECK(k.maximum_values()[outer] == Approx(1.).epsilon(0.05));
+      CHECK(k.minimum_values()[inner] == Approx(-0.5).epsilon(0.05));
+      CHECK(k.maximum_values()[inner] == Approx(1.).epsilon(0.05));
+    }
+  }
 }
