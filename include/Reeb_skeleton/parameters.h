@@ -52,7 +52,8 @@
   X(laplacian_triangulation_t, laplacian_triangulation, laplacian_triangulation) \
   X(diffusion_time_index_t, diffusion_time_index, diffusion_time_index)          \
   X(diffusion_time_range_t, diffusion_time_range, diffusion_time_range)          \
-  X(jet_fitting_rings_t, jet_fitting_rings, jet_fitting_rings)
+  X(jet_fitting_rings_t, jet_fitting_rings, jet_fitting_rings)                    \
+  X(number_of_intervals_t, number_of_intervals, number_of_intervals)
 
 namespace Reeb_skeleton {
 

@@ -1,0 +1,64 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The mapping function mu of the kinematic Reeb graph (SPEC 3.4): the mean
+// squared diffusion distance to the feature points, weighted by their areas.
+
+#ifndef REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H
+#define REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H
+
+#include <Reeb_skeleton/internal/Graph_distances.h>
+#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/internal/Triangle_arrays.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace Reeb_skeleton {
+namespace internal {
+
+/// mu on indices:
+///
+///   mu(v) = (1 / area(M_c)) sum_{p in F_c} dhat^2(v, p) area(p),   dhat^2 = D^2 / area(M_c),
+///
+/// where `M_c` is the connected component of `v`, `F_c` the sources in it,
+/// `area(p)` the mixed Voronoi area of `p` and `D = dist` (for the diffusion
+/// distance, `dhat^2` is the scale-free squared diffusion distance: mu is
+/// then invariant under similarities, and is the paper's mu times a constant
+/// per component).  One distance query per source.  `closest`, if not null,
+/// gets the distance to the closest source.
+template <class Distance>
+std::vector<double> mean_eccentricity_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& component,
+                                                 Mesh_arrays::index number_of_components, const Distance& dist,
+                                                 const std::vector<Mesh_arrays::index>& sources,
+                                                 std::vector<double>* closest = nullptr)
+{
+  typedef Mesh_arrays::index index;
+  const index n = a.number_of_real_vertices;
+  const Vertex_geometry g = vertex_geometry(a, make_triangle_arrays(a));
+  std::vector<double> area(number_of_components, 0.);
+  for(index v = 0; v < n; ++v) area[component[v]] += g.mixed_area[v];
+
+  std::vector<index> s(sources);
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  std::vector<double> mu(n, 0.), d;
+  if(closest) closest->assign(n, infinity());
+  for(index p : s) {
+    dist(std::vector<index>(1, p), d);
+    const index c = component[p];
+    const double w = g.mixed_area[p] / (area[c] * area[c]);
+    for(index v = 0; v < n; ++v) {
+      if(component[v] != c) continue;
+      mu[v] += w * d[v] * d[v];
+      if(closest) (*closest)[v] = (std::min)((*closest)[v], d[v]);
+    }
+  }
+  return mu;
+}
+
+} // namespace internal
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H
