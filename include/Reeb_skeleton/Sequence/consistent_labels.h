@@ -1,0 +1,106 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Region labels that stay the same across the frames of a mesh sequence
+// (SPEC 3.7, resolution): the sequence-wide segmentation names the regions,
+// and each frame's regions take the names of the sequence-wide regions they
+// overlap most.
+
+#ifndef REEB_SKELETON_SEQUENCE_CONSISTENT_LABELS_H
+#define REEB_SKELETON_SEQUENCE_CONSISTENT_LABELS_H
+
+
+#include <algorithm>
+#include <cstddef>
+#include <tuple>
+#include <vector>
+
+namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonSequence
+/// Labels of the regions of every frame in the numbering of a reference
+/// segmentation (the sequence-wide one), by vertex counts:
+///
+/// - each frame's regions and the reference regions are matched one to one,
+///   greedily by decreasing number of shared vertices (ties: lower frame
+///   region, then lower reference region), so that a vertex keeps its label
+///   wherever its region persists;
+/// - a frame region left without a match (the frame has more regions there)
+///   takes an extra label, numbered from the number of reference regions
+///   up: the extra label of an earlier frame whose region it shares most of
+///   its vertices with, if that is more than half of them, else a new one.
+///
+/// `reference[v]` and `frames[f][v]` are the regions of vertex `v`
+/// (0 .. `reference_regions - 1`, 0 .. `frame_regions[f] - 1`).  Returns, per
+/// frame, the label of each of its regions; `number_of_labels` gets the
+/// total (reference regions plus extra labels).
+inline std::vector<std::vector<std::size_t> >
+consistent_labels(const std::vector<std::size_t>& reference, std::size_t reference_regions,
+                  const std::vector<std::vector<std::size_t> >& frames, const std::vector<std::size_t>& frame_regions,
+                  std::size_t& number_of_labels)
+{
+  const std::size_t n = reference.size();
+  std::vector<std::vector<std::size_t> > labels(frames.size());
+  // Extra labels: the vertices of the region that created each one.
+  std::vector<std::vector<char> > extra;
+  for(std::size_t f = 0; f < frames.size(); ++f) {
+    const std::vector<std::size_t>& own = frames[f];
+    const std::size_t nr = frame_regions[f];
+    // Shared vertex counts (frame region, reference region), sparse.
+    std::vector<std::tuple<std::size_t, std::size_t, std::size_t> > pairs; // (region, reference, count)
+    {
+      std::vector<std::size_t> key(n);
+      for(std::size_t v = 0; v < n; ++v) key[v] = own[v] * reference_regions + reference[v];
+      std::sort(key.begin(), key.end());
+      for(std::size_t i = 0; i < n;) {
+        std::size_t j = i;
+        while(j < n && key[j] == key[i]) ++j;
+        pairs.emplace_back(key[i] / reference_regions, key[i] % reference_regions, j - i);
+        i = j;
+      }
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
+      if(std::get<2>(a) != std::get<2>(b)) return std::get<2>(a) > std::get<2>(b);
+      if(std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
+      return std::get<1>(a) < std::get<1>(b);
+    });
+    const std::size_t none = std::size_t(-1);
+    std::vector<std::size_t>& label = labels[f];
+    label.assign(nr, none);
+    std::vector<char> taken(reference_regions, 0);
+    for(const auto& p : pairs) {
+      const std::size_t r = std::get<0>(p), s = std::get<1>(p);
+      if(label[r] != none || taken[s]) continue;
+      label[r] = s;
+      taken[s] = 1;
+    }
+    // Unmatched regions: an earlier extra label, or a new one.
+    std::vector<std::size_t> size(nr, 0);
+    for(std::size_t v = 0; v < n; ++v) ++size[own[v]];
+    std::vector<char> extra_taken(extra.size(), 0);
+    for(std::size_t r = 0; r < nr; ++r) {
+      if(label[r] != none) continue;
+      std::vector<std::size_t> shared(extra.size(), 0);
+      for(std::size_t v = 0; v < n; ++v)
+        if(own[v] == r)
+          for(std::size_t e = 0; e < extra.size(); ++e) shared[e] += extra[e][v] ? 1 : 0;
+      std::size_t best = none;
+      for(std::size_t e = 0; e < extra.size(); ++e)
+        if(!extra_taken[e] && 2 * shared[e] > size[r] && (best == none || shared[e] > shared[best])) best = e;
+      if(best == none) {
+        best = extra.size();
+        extra.emplace_back(n, 0);
+        extra_taken.push_back(0);
+        for(std::size_t v = 0; v < n; ++v) extra.back()[v] = own[v] == r;
+      }
+      extra_taken[best] = 1;
+      label[r] = reference_regions + best;
+    }
+  }
+  number_of_labels = reference_regions + extra.size();
+  return labels;
+}
+
+} // namespace Reeb_skeleton
+
+#endif // REEB_SKELETON_SEQUENCE_CONSISTENT_LABELS_H
