@@ -14,6 +14,7 @@
 
 #include <Reeb_skeleton/Curvature/Principal_curvatures.h>
 #include <Reeb_skeleton/Distance/Diffusion_distance.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
 #include <Reeb_skeleton/Spectral/Cotangent_laplacian.h>
 #include <Reeb_skeleton/Spectral/Diffusion_embedding.h>
 #include <Reeb_skeleton/Spectral/Laplace_beltrami_spectrum.h>
@@ -39,7 +40,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Surface_mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
-typedef RS::internal::Mesh_arrays::index Index;
+typedef RS::Index Index;
 const double pi = 3.14159265358979323846;
 
 // A unit sphere without exact symmetry: a geodesic sphere whose vertices are
@@ -68,13 +69,13 @@ RT::Soup jittered_sphere(std::size_t frequency, double jitter, std::uint32_t see
 
 struct Spectrum_of
 {
-  RS::internal::Mesh_arrays arrays;
+  RS::Mesh_arrays arrays;
   std::vector<Index> component;
   Index nc = 0;
   template <class Mesh>
-  explicit Spectrum_of(const Mesh& m) : arrays(RS::internal::make_mesh_arrays(m))
+  explicit Spectrum_of(const Mesh& m) : arrays(RS::make_mesh_arrays(m))
   {
-    nc = RS::internal::connected_components(arrays, component);
+    nc = RS::connected_components(arrays, component);
   }
 };
 
@@ -277,7 +278,7 @@ std::vector<double> diffusion_from(const RS::Diffusion_distance<Mesh>& d, const 
                                    double radius = std::numeric_limits<double>::infinity())
 {
   std::vector<double> out;
-  d.distances(sources, out, radius);
+  d(sources, out, radius);
   return out;
 }
 
@@ -330,7 +331,7 @@ TEST_CASE("Diffusion_distance: the VertexDistancePolicy contract", "[spectral][d
   // The descriptor interface gives the same values.
   std::vector<double> by_map(num_vertices(m));
   std::vector<Surface_mesh::Vertex_index> src(1, Surface_mesh::Vertex_index(5));
-  d(src, boost::make_iterator_property_map(by_map.begin(), get(CGAL::vertex_index, m)));
+  RS::vertex_distances(m, d, src, boost::make_iterator_property_map(by_map.begin(), get(CGAL::vertex_index, m)));
   CHECK(by_map == a);
 
   // Polyhedron_3 gives identical values.

@@ -43,7 +43,7 @@ template <class TriangleMesh>
 class Principal_curvatures : public internal::Curvature_policy_base<TriangleMesh>
 {
   typedef internal::Curvature_policy_base<TriangleMesh> Base;
-  typedef internal::Mesh_arrays::index index;
+  typedef Mesh_arrays::index index;
 
 public:
   template <class NamedParameters = parameters::Default_named_parameters>
@@ -54,7 +54,7 @@ public:
   }
 
   /// Reuses arrays already built from `tm` with its default vertex index map.
-  Principal_curvatures(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays, int rings = 2)
+  Principal_curvatures(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays, int rings = 2)
     : Base(tm, std::move(arrays))
   {
     compute(rings);
@@ -78,7 +78,7 @@ private:
       throw Bad_input(Input_problem::invalid_parameter, "jet_fitting_rings must be >= 1, got " + std::to_string(rings));
     typedef CGAL::Simple_cartesian<double> K;
     typedef CGAL::Monge_via_jet_fitting<K> Fitting;
-    const internal::Mesh_arrays& a = this->arrays();
+    const Mesh_arrays& a = this->arrays();
     const internal::Triangle_arrays& t = this->triangles();
     const internal::Vertex_geometry g = internal::vertex_geometry(a, t);
     const std::vector<signed char> sign = internal::outward_signs(a, t);

@@ -6,9 +6,8 @@
 
 #include <Reeb_skeleton/Spectral/Diffusion_embedding.h>
 #include <Reeb_skeleton/Spectral/Laplace_beltrami_spectrum.h>
-#include <Reeb_skeleton/internal/Distance_policy_interface.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -80,50 +79,46 @@ Diffusion_options diffusion_options(const NamedParameters& np)
 /// `diffusion_time_index` (K = 100) and `diffusion_time_range`
 /// (`std::pair<double, double>`, absolute times overriding t1 and t2).
 ///
-/// The object keeps a pointer to `tm`, which must outlive it.  Copies share
-/// the spectrum.
+/// Copies share the spectrum.
 template <class TriangleMesh>
 class Diffusion_distance
-  : public internal::Distance_policy_interface<Diffusion_distance<TriangleMesh>, TriangleMesh>
 {
-  typedef internal::Distance_policy_interface<Diffusion_distance<TriangleMesh>, TriangleMesh> Base;
-
 public:
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
 
   /// Copies the mesh's connectivity and points and computes its spectrum.
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Diffusion_distance(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
+    typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type Traits;
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
-    const internal::Mesh_arrays a = internal::make_mesh_arrays(tm, vpm, this->vim_);
+    const Mesh_arrays a = make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm),
+                                           choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits)));
     init(a, internal::spectrum_options(np), internal::diffusion_options(np));
   }
 
-  /// Reuses arrays already built from `tm` with its default vertex index map.
+  /// Shares arrays built from `tm` with its default vertex index map
+  /// (e.g. `Indexed_mesh::shared_arrays()`).
   template <class NamedParameters = parameters::Default_named_parameters>
-  Diffusion_distance(const TriangleMesh& tm, std::shared_ptr<const internal::Mesh_arrays> arrays,
+  Diffusion_distance(const TriangleMesh&, std::shared_ptr<const Mesh_arrays> arrays,
                      const NamedParameters& np = parameters::default_values())
-    : Base(tm)
   {
     init(*arrays, internal::spectrum_options(np), internal::diffusion_options(np));
   }
 
   /// Uses a spectrum already computed for `tm` (e.g. the current frame of a
-  /// sequence, updated in place by its owner).
-  Diffusion_distance(const TriangleMesh& tm, std::shared_ptr<const Laplace_beltrami_spectrum> spectrum,
+  /// sequence, updated in place by its owner between frames).
+  Diffusion_distance(const TriangleMesh&, std::shared_ptr<const Laplace_beltrami_spectrum> spectrum,
                      const Diffusion_options& options = Diffusion_options())
-    : Base(tm), spectrum_(std::move(spectrum)),
-      embedding_(std::make_shared<const Diffusion_embedding>(*spectrum_, options))
+    : spectrum_(std::move(spectrum)), embedding_(std::make_shared<const Diffusion_embedding>(*spectrum_, options))
   {}
 
-  /// Index interface (indices of the default vertex index map).
-  void distances(const std::vector<index>& sources, std::vector<double>& d,
-                 double radius = internal::infinity()) const
+  /// `VertexDistancePolicy`.
+  void operator()(const std::vector<Index>& sources, std::vector<double>& d,
+                  double radius = internal::infinity()) const
   {
     const Diffusion_embedding& e = *embedding_;
     const std::size_t n = std::size_t(spectrum_->number_of_vertices());
@@ -156,10 +151,10 @@ public:
   const Diffusion_embedding& embedding() const { return *embedding_; }
 
 private:
-  void init(const internal::Mesh_arrays& a, const Spectrum_options& so, const Diffusion_options& dof)
+  void init(const Mesh_arrays& a, const Spectrum_options& so, const Diffusion_options& dof)
   {
     std::vector<index> component;
-    const index nc = internal::connected_components(a, component);
+    const index nc = connected_components(a, component);
     spectrum_ = std::make_shared<const Laplace_beltrami_spectrum>(a, std::move(component), nc, so);
     embedding_ = std::make_shared<const Diffusion_embedding>(*spectrum_, dof);
   }

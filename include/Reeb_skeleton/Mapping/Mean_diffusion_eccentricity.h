@@ -7,8 +7,11 @@
 #ifndef REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H
 #define REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H
 
+#include <Reeb_skeleton/Indexed_mesh.h>
+#include <Reeb_skeleton/Mapping/Mapping.h>
+#include <Reeb_skeleton/Mapping/feature_point_mapping_function.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>
@@ -29,12 +32,12 @@ namespace internal {
 /// per component).  One distance query per source.  `closest`, if not null,
 /// gets the distance to the closest source.
 template <class Distance>
-std::vector<double> mean_eccentricity_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& component,
-                                                 Mesh_arrays::index number_of_components, const Distance& dist,
-                                                 const std::vector<Mesh_arrays::index>& sources,
+std::vector<double> mean_eccentricity_on_indices(const Mesh_arrays& a, const std::vector<Index>& component,
+                                                 Index number_of_components, const Distance& dist,
+                                                 const std::vector<Index>& sources,
                                                  std::vector<double>* closest = nullptr)
 {
-  typedef Mesh_arrays::index index;
+  typedef Index index;
   const index n = a.number_of_real_vertices;
   const Vertex_geometry g = vertex_geometry(a, make_triangle_arrays(a));
   std::vector<double> area(number_of_components, 0.);
@@ -59,6 +62,40 @@ std::vector<double> mean_eccentricity_on_indices(const Mesh_arrays& a, const std
 }
 
 } // namespace internal
+
+/// \ingroup PkgReebSkeletonMapping
+/// Model of `MappingFunctionPolicy`: the mean eccentricity mu of the
+/// kinematic Reeb graph (SPEC 3.4, paper 002 eq. 4),
+///
+///   mu(v) = (1 / area(M)) sum_{p in F} d^2(v, p) area(p),
+///
+/// `F` the feature points of `v`'s connected component, `area(p)` the mixed
+/// Voronoi area of `p`, `d^2` the squared distance of the method's distance
+/// policy made scale-free (divided by the component's area): with the
+/// diffusion distance (`Diffusion_distance`) it is the paper's
+/// `int d_t^2 d(log t)` times the area, so mu differs from the paper's by a
+/// constant factor per component and is invariant under similarities.  Small
+/// near the centre of the shape, large at its extremities.  Any distance
+/// policy works (with a geodesic one mu is a geodesic eccentricity).  A
+/// component without a feature point is measured from its vertex farthest
+/// from its centroid.  One distance query per feature point;
+/// `Mapping::distance` is the distance to the closest one.
+struct Mean_diffusion_eccentricity
+{
+  template <class TriangleMesh, class Distance>
+  Mapping operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance& distance,
+                     const std::vector<Index>& feature_points) const
+  {
+    Mapping m;
+    m.feature_points = feature_points;
+    m.function = internal::mean_eccentricity_on_indices(
+      mesh.arrays(), mesh.components(), mesh.number_of_components(), distance,
+      internal::mapping_sources(mesh.arrays(), mesh.components(), mesh.number_of_components(), feature_points),
+      &m.distance);
+    return m;
+  }
+};
+
 } // namespace Reeb_skeleton
 
 #endif // REEB_SKELETON_MAPPING_MEAN_DIFFUSION_ECCENTRICITY_H

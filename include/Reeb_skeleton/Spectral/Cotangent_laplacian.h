@@ -11,7 +11,7 @@
 #define REEB_SKELETON_SPECTRAL_COTANGENT_LAPLACIAN_H
 
 #include <Reeb_skeleton/Spectral/internal/Intrinsic_triangulation.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <Eigen/Core>
@@ -41,7 +41,7 @@ enum class Laplacian_triangulation {
 /// (increasing).
 struct Cotangent_laplacian
 {
-  std::vector<std::int32_t> vertices;     ///< local -> vertex index
+  std::vector<Index> vertices;            ///< local -> vertex index
   Eigen::SparseMatrix<double> stiffness;  ///< S: symmetric, both triangles stored; S 1 = 0
   Eigen::VectorXd mass;                   ///< diagonal of M (mixed Voronoi areas), > 0
   double area = 0.;                       ///< of the component (= mass.sum())
@@ -94,11 +94,10 @@ inline void corner_areas(const double l[3], double twice_area, double cot[3], do
 /// sequence share a pattern as much as possible (`Shift_invert_eigensolver`
 /// reuses its symbolic factorisation across them).
 inline std::vector<Cotangent_laplacian>
-cotangent_laplacians(const internal::Mesh_arrays& a, const std::vector<std::int32_t>& component,
-                     std::int32_t number_of_components,
+cotangent_laplacians(const Mesh_arrays& a, const std::vector<Index>& component, Index number_of_components,
                      Laplacian_triangulation mode = Laplacian_triangulation::intrinsic_delaunay)
 {
-  typedef internal::Mesh_arrays::index index;
+  typedef Index index;
   typedef Eigen::Triplet<double> T;
   const internal::Triangle_arrays t = internal::make_triangle_arrays(a);
   internal::Intrinsic_triangulation it = internal::make_intrinsic_triangulation(t, a.point);

@@ -65,7 +65,7 @@ struct Diffusion_options
 class Diffusion_embedding
 {
 public:
-  typedef std::int32_t index;
+  typedef Index index;
 
   Diffusion_embedding(const Laplace_beltrami_spectrum& spectrum, const Diffusion_options& options = Diffusion_options())
   {

@@ -12,7 +12,7 @@
 #include <Reeb_skeleton/Spectral/Cotangent_laplacian.h>
 #include <Reeb_skeleton/Spectral/Shift_invert_eigensolver.h>
 #include <Reeb_skeleton/exceptions.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
 
 #include <cstddef>
 #include <string>
@@ -45,7 +45,7 @@ struct Spectrum_options
 /// (local vertex `i` is the vertex index `vertices[i]`).
 struct Component_spectrum
 {
-  std::vector<std::int32_t> vertices; ///< local -> vertex index, increasing
+  std::vector<Index> vertices;        ///< local -> vertex index, increasing
   Eigen::VectorXd mass;               ///< lumped mass (vertex areas), local
   double area = 0.;                   ///< of the component
   Eigenpairs eigenpairs;              ///< lambda_1 = 0 first; vectors M-orthonormal
@@ -59,12 +59,12 @@ struct Component_spectrum
 class Laplace_beltrami_spectrum
 {
 public:
-  typedef std::int32_t index;
+  typedef Index index;
 
   /// Computes the spectrum of `a` (components given by `component`, numbered
   /// 0 .. `number_of_components - 1`).  Throws `Bad_input` with
   /// `invalid_parameter` on a bad option.
-  Laplace_beltrami_spectrum(const internal::Mesh_arrays& a, std::vector<index> component, index number_of_components,
+  Laplace_beltrami_spectrum(const Mesh_arrays& a, std::vector<index> component, index number_of_components,
                             const Spectrum_options& options = Spectrum_options())
     : options_(options), component_(std::move(component)), number_of_components_(number_of_components),
       number_of_vertices_(a.number_of_real_vertices)
@@ -82,7 +82,7 @@ public:
   /// Recomputes every eigenpair for the points of `a`, whose connectivity
   /// must be the one given to the constructor (checked by vertex and
   /// halfedge counts; a full check is `same_connectivity()`'s job).
-  void update(const internal::Mesh_arrays& a)
+  void update(const Mesh_arrays& a)
   {
     if(index(component_.size()) != a.number_of_vertices || number_of_vertices_ != a.number_of_real_vertices)
       throw Bad_input(Input_problem::invalid_parameter, "Laplace_beltrami_spectrum::update: the mesh has " +

@@ -20,8 +20,9 @@
 #ifndef REEB_SKELETON_REFINEMENT_INTERNAL_CONCAVE_BOUNDARIES_H
 #define REEB_SKELETON_REFINEMENT_INTERNAL_CONCAVE_BOUNDARIES_H
 
-#include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
+#include <Reeb_skeleton/Refinement/Concave_boundary_options.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>
@@ -34,13 +35,6 @@
 
 namespace Reeb_skeleton {
 namespace internal {
-
-struct Concave_boundary_options
-{
-  double window = 0.5;     ///< fraction of each region's function extent the boundary may move into
-  std::size_t levels = 8;  ///< candidate levels on each side of a boundary
-  double smoothing = 0.05; ///< sigma of the Gaussian, in normalised arc length
-};
 
 /// What happened to one boundary (a pair of adjacent regions).
 struct Boundary_move
@@ -66,7 +60,7 @@ public:
   /// Moves every boundary of `g` in turn (pairs of adjacent nodes, in order
   /// of their first arc) and updates the owners, the nodes' vertices and
   /// ranges and the drawing.
-  std::vector<Boundary_move> run(Index_graph& g)
+  std::vector<Boundary_move> run(Region_graph& g)
   {
     std::vector<Boundary_move> moves;
     std::vector<std::pair<index, index> > pairs;
@@ -85,7 +79,7 @@ public:
 
 private:
   // The vertices of `from` with a neighbour in `to`.
-  std::vector<index> interface(const Index_graph& g, index from, index to) const
+  std::vector<index> interface(const Region_graph& g, index from, index to) const
   {
     std::vector<index> out;
     for(index v : g.nodes[from].vertices)
@@ -99,7 +93,7 @@ private:
   // The band: vertices of `region` on the near side of `level` (below it if
   // `below`), connected within that set to `seeds`.  Empty if it is not a
   // collar: it reaches a third region, or leaves `region` disconnected.
-  bool band(const Index_graph& g, index region, index other, const std::vector<index>& seeds, double level,
+  bool band(const Region_graph& g, index region, index other, const std::vector<index>& seeds, double level,
             bool below, std::vector<index>& out)
   {
     out.clear();
@@ -147,7 +141,7 @@ private:
   // K_min interpolated at the crossing points; returns E (the smallest
   // smoothed K_min) and the number of curves; `centroid` gets the mean point.
   template <class In>
-  double energy(const Index_graph& g, const In& is_in, index out_region, double level, std::size_t& curves,
+  double energy(const Region_graph& g, const In& is_in, index out_region, double level, std::size_t& curves,
                 Vec3& centroid) const
   {
     // Crossing edges: (x in, y in out_region and not in), as halfedges x -> y.
@@ -254,7 +248,7 @@ private:
     return best;
   }
 
-  bool move(Index_graph& g, index n1, index n2, Boundary_move& m)
+  bool move(Region_graph& g, index n1, index n2, Boundary_move& m)
   {
     if(g.nodes[n1].vertices.empty() || g.nodes[n2].vertices.empty()) return false;
     std::vector<index> i1 = interface(g, n1, n2), i2 = interface(g, n2, n1);
@@ -327,14 +321,14 @@ private:
   }
 
   // Energy of the curve between the rest of A and B + band (band marked `s`).
-  double energy_down(const Index_graph& g, index A, index B, int s, double level, std::size_t& curves,
+  double energy_down(const Region_graph& g, index A, index B, int s, double level, std::size_t& curves,
                      Vec3& centroid) const
   {
     // Crossing halfedges x -> y with x in A \ band and y in band or B.
     // Reuse energy() by viewing "in" = A \ band and the out region as the
     // union of the band and B; energy() walks `out_region`'s vertices, so
     // build a temporary node holding them.
-    Index_graph& tmp = scratch_;
+    Region_graph& tmp = scratch_;
     tmp.nodes.resize(1);
     tmp.nodes[0].vertices.clear();
     for(index v : g.nodes[A].vertices)
@@ -354,7 +348,7 @@ private:
     return energy(tmp, in, 0, level, curves, centroid);
   }
 
-  void rebuild_lists(Index_graph& g, index A, index B) const
+  void rebuild_lists(Region_graph& g, index A, index B) const
   {
     std::vector<index> all;
     all.insert(all.end(), g.nodes[A].vertices.begin(), g.nodes[A].vertices.end());
@@ -364,9 +358,9 @@ private:
   }
 
   // Ranges, barycentres, vertex order and drawing from the owners.
-  void refresh(Index_graph& g) const
+  void refresh(Region_graph& g) const
   {
-    for(Graph_node_data& d : g.nodes) {
+    for(Region_node& d : g.nodes) {
       if(d.vertices.empty()) continue;
       std::sort(d.vertices.begin(), d.vertices.end(),
                 [&](index x, index y) { return f_[x] != f_[y] ? f_[x] < f_[y] : x < y; });
@@ -394,7 +388,7 @@ private:
   Concave_boundary_options opt_;
   std::vector<int> mark_;
   int stamp_ = 0;
-  mutable Index_graph scratch_;
+  mutable Region_graph scratch_;
 };
 
 } // namespace internal

@@ -39,7 +39,7 @@ namespace internal {
 
 struct Intrinsic_triangulation
 {
-  typedef Mesh_arrays::index index;
+  typedef Index index;
 
   std::vector<index> tail;   ///< per slot: its first vertex
   std::vector<index> twin;   ///< per slot: the slot of the same edge in the other face, -1 on a boundary

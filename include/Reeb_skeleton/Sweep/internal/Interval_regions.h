@@ -31,8 +31,8 @@
 #ifndef REEB_SKELETON_SWEEP_INTERNAL_INTERVAL_REGIONS_H
 #define REEB_SKELETON_SWEEP_INTERNAL_INTERVAL_REGIONS_H
 
-#include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
-#include <Reeb_skeleton/internal/Mesh_arrays.h>
+#include <Reeb_skeleton/Mesh_arrays.h>
+#include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>
@@ -83,7 +83,7 @@ public:
   }
 
   /// Builds the graph of every connected component.
-  Index_graph build(const Interval_graph_options& opt, Interval_graph_statistics* stats = nullptr)
+  Region_graph build(const Interval_graph_options& opt, Interval_graph_statistics* stats = nullptr)
   {
     Interval_graph_statistics st;
     std::vector<index> component;
@@ -93,14 +93,14 @@ public:
     std::vector<std::vector<index> > vertices_of(nc);
     for(index v = 0; v < a_.number_of_real_vertices; ++v) vertices_of[component[v]].push_back(v);
 
-    Index_graph g;
+    Region_graph g;
     g.owner.assign(a_.number_of_real_vertices, -1);
     for(index c = 0; c < nc; ++c) build_component(c, faces_of[c], vertices_of[c], opt, g, st);
 
     g.order.resize(a_.number_of_real_vertices);
     std::iota(g.order.begin(), g.order.end(), index(0));
     std::sort(g.order.begin(), g.order.end(), [&](index x, index y) { return f_[x] != f_[y] ? f_[x] < f_[y] : x < y; });
-    for(Graph_node_data& d : g.nodes)
+    for(Region_node& d : g.nodes)
       std::sort(d.vertices.begin(), d.vertices.end(),
                 [&](index x, index y) { return f_[x] != f_[y] ? f_[x] < f_[y] : x < y; });
     if(stats) *stats = st;
@@ -316,7 +316,7 @@ private:
   }
 
   void build_component(index c, const std::vector<index>& faces, const std::vector<index>& vertices,
-                       const Interval_graph_options& opt, Index_graph& g, Interval_graph_statistics& st) const
+                       const Interval_graph_options& opt, Region_graph& g, Interval_graph_statistics& st) const
   {
     std::vector<index> local_of_face(t_.number_of_faces() > 0 ? t_.number_of_faces() : 0, -1);
     for(index i = 0; i < index(faces.size()); ++i) local_of_face[faces[i]] = i;
@@ -390,7 +390,7 @@ private:
     std::vector<double> face_count(nr, 0.);
     for(index j = 0; j < index(part.intervals()); ++j)
       for(index r = p.first_region[j]; r < p.first_region[j + 1]; ++r) {
-        Graph_node_data& d = g.nodes[first + r];
+        Region_node& d = g.nodes[first + r];
         d.component = c;
         d.f_min = part.levels[j], d.f_max = part.levels[j + 1];
       }
@@ -406,7 +406,7 @@ private:
     for(index v : vertices) {
       const index gf = t_.faces_around[t_.face_begin[v]];
       const index r = p.region[piece(p, local_of_face[gf], part.of(f_[v]))];
-      Graph_node_data& d = g.nodes[first + r];
+      Region_node& d = g.nodes[first + r];
       if(!has_vertex[r]) d.f_min = f_[v], d.f_max = f_[v];
       has_vertex[r] = 1;
       d.vertices.push_back(v);
@@ -421,7 +421,7 @@ private:
     for(const auto& level : curves)
       for(const Level_curve& lc : level) ++degree[lc.below], ++degree[lc.above];
     for(index r = 0; r < nr; ++r) {
-      Graph_node_data& d = g.nodes[first + r];
+      Region_node& d = g.nodes[first + r];
       d.kind = degree[r] <= 1 ? Node_kind::terminal : Node_kind::branch;
       if(!has_vertex[r]) ++st.empty_regions;
     }
@@ -443,7 +443,7 @@ private:
     // when they have none), arcs through the centroid of their level curve.
     g.node_points.resize(g.nodes.size());
     for(index r = 0; r < nr; ++r) {
-      const Graph_node_data& d = g.nodes[first + r];
+      const Region_node& d = g.nodes[first + r];
       if(has_vertex[r]) g.node_points[first + r] = d.barycentre();
       else
         for(int x = 0; x < 3; ++x) g.node_points[first + r][x] = face_sum[r][x] / (face_count[r] > 0. ? face_count[r] : 1.);
@@ -464,7 +464,7 @@ private:
 };
 
 /// The interval Reeb graph of `f` (per real vertex) on the mesh `a`.
-inline Index_graph build_interval_graph(const Mesh_arrays& a, const std::vector<double>& f,
+inline Region_graph build_interval_graph(const Mesh_arrays& a, const std::vector<double>& f,
                                         const Interval_graph_options& opt,
                                         Interval_graph_statistics* stats = nullptr)
 {
