@@ -47,3 +47,6 @@ if(BUILD_TESTING)
 endif()
 # Reading: our reader against CGAL's, and the shapes that once made it quadratic.
 reeb_skeleton_add_benchmark(read_benchmark read_benchmark.cpp)
+# Kinematic Reeb graph on the shared mesh sequences (the paper's Table 1),
+# against bare Spectra shift-invert solves of the same matrices.
+reeb_skeleton_add_benchmark(kinematic_benchmark kinematic_benchmark.cpp)

@@ -15,3 +15,6 @@ reeb_skeleton_add_example(affine_invariant_skeleton_sm)
 reeb_skeleton_add_example(affine_invariant_skeleton_polyhedron)
 # A user's own distance and feature-point policies, composed with both graph builders.
 reeb_skeleton_add_example(user_policies)
+# The kinematic Reeb graph of the horse gallop (shared data; the project's cat without it).
+reeb_skeleton_add_example(kinematic_horse_gallop)
+target_compile_definitions(kinematic_horse_gallop PRIVATE REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}")

@@ -130,6 +130,100 @@ struct Given_kmin_refinement
   }
 };
 
+
+/// The skeleton, the vertex and face maps of a result from its region graph.
+template <class TriangleMesh>
+void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Skeleton_result<TriangleMesh>& r)
+{
+  r.vertex_index_map = CGAL::get_initialized_vertex_index_map(mesh.mesh());
+  r.face_index_map = CGAL::get_initialized_face_index_map(mesh.mesh());
+  region_graph_to_skeleton(mesh, g, r.skeleton);
+  r.vertex_node.assign(g.owner.begin(), g.owner.end());
+  assign_face_nodes(mesh, g, r);
+}
+
+/// Per component, an estimate of the diameter under `distance`: the
+/// largest distance from the vertex farthest from its smallest vertex (a
+/// double sweep; exact on trees, within a factor 2 always).
+template <class Distance>
+std::vector<double> component_diameters(const std::vector<Index>& component, Index nc, Index n,
+                                        const Distance& distance)
+{
+  std::vector<Index> first(std::size_t(nc), -1), far(std::size_t(nc), -1);
+  for(Index v = 0; v < n; ++v)
+    if(first[component[v]] == -1) first[component[v]] = v;
+  std::vector<double> d;
+  distance(first, d);
+  for(Index v = 0; v < n; ++v)
+    if(far[component[v]] == -1 || d[v] > d[far[component[v]]]) far[component[v]] = v;
+  distance(far, d);
+  std::vector<double> diameter(std::size_t(nc), 0.);
+  for(Index v = 0; v < n; ++v) diameter[component[v]] = (std::max)(diameter[component[v]], d[v]);
+  return diameter;
+}
+
+/// The feature points that persist through a sequence: a feature point of
+/// any frame counts the frames that have one of their own feature points
+/// within `epsilon` diameters of it (`near[f][v]`: the distance of `v` to
+/// frame `f`'s feature points, in diameters); those counted by at least
+/// half of the frames are accepted, most persistent first (ties: frame,
+/// then the frame's own order), unless an accepted one lies within
+/// `epsilon` diameters of it in `first` (the first frame's distance).
+template <class Distance>
+std::vector<Index> persistent_feature_points(const std::vector<std::vector<Index> >& own,
+                                             const std::vector<std::vector<double> >& near, const Distance& first,
+                                             const std::vector<Index>& component, Index nc, double epsilon)
+{
+  struct Candidate { Index v; std::size_t frame, order, count; };
+  std::vector<Candidate> candidates;
+  for(std::size_t f = 0; f < own.size(); ++f)
+    for(std::size_t i = 0; i < own[f].size(); ++i) {
+      std::size_t count = 0;
+      for(std::size_t g = 0; g < own.size(); ++g) count += near[g][own[f][i]] < epsilon ? 1 : 0;
+      candidates.push_back({own[f][i], f, i, count});
+    }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.count > b.count; });
+  const std::vector<double> diameter = component_diameters(component, nc, Index(near.front().size()), first);
+  std::vector<Index> accepted;
+  std::vector<double> d;
+  for(const Candidate& c : candidates) {
+    if(2 * c.count < own.size()) break;
+    first(std::vector<Index>(1, c.v), d);
+    bool close = false;
+    for(Index q : accepted) close = close || d[q] < epsilon * diameter[component[c.v]];
+    if(!close) accepted.push_back(c.v);
+  }
+  return accepted;
+}
+
+/// The interval boundaries of the sequence-wide mu moved to the same
+/// quantiles of a frame's mu, per component: the frame is cut where the
+/// sequence is, whatever monotone change mu went through.
+inline std::vector<std::vector<double> > transported_levels(const std::vector<std::vector<double> >& levels,
+                                                            const std::vector<double>& mean,
+                                                            const std::vector<double>& frame,
+                                                            const std::vector<Index>& component, Index nc)
+{
+  std::vector<std::vector<double> > by_mean(static_cast<std::size_t>(nc)), by_frame(static_cast<std::size_t>(nc));
+  for(std::size_t v = 0; v < mean.size(); ++v)
+    by_mean[component[v]].push_back(mean[v]), by_frame[component[v]].push_back(frame[v]);
+  std::vector<std::vector<double> > out(static_cast<std::size_t>(nc));
+  for(Index c = 0; c < nc && std::size_t(c) < levels.size(); ++c) {
+    std::vector<double>& a = by_mean[c];
+    std::vector<double>& b = by_frame[c];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    const std::vector<double>& l = levels[c];
+    for(std::size_t k = 1; k + 1 < l.size(); ++k) {
+      // The rank of the level among the sequence's values; the frame's value of that rank.
+      const std::size_t rank = std::size_t(std::lower_bound(a.begin(), a.end(), l[k]) - a.begin());
+      if(rank == 0 || rank >= b.size()) continue;
+      out[c].push_back(0.5 * (b[rank - 1] + b[rank]));
+    }
+  }
+  return out;
+}
 } // namespace internal
 
 /// \ingroup PkgReebSkeletonMethods
@@ -211,12 +305,18 @@ struct Kinematic_sequence_result
 {
   /// The sequence-wide segmentation, on the first frame's mesh: the interval
   /// graph of mu averaged over the frames, refined with K_min averaged over
-  /// the frames; `function` is the mean mu, `feature_points` those of the
-  /// first frame.  Its node ids are the region labels.
+  /// the frames; `function` is the mean mu, `feature_points` the kinematic
+  /// feature points (see `frames`).  Its node ids are the region labels.
   Skeleton_result<TriangleMesh> sequence;
   /// Per frame, on its own mesh: its own graph and segmentation (node ids of
-  /// its own graph).
+  /// its own graph), cut at the sequence-wide interval boundaries moved to the
+  /// same quantiles of its mu; `function` is its mu, `feature_points` the
+  /// kinematic ones (those that persist through the sequence, the same
+  /// vertices in every frame).
   std::vector<Skeleton_result<TriangleMesh> > frames;
+  /// Per frame: its own feature points (crossed extrema of its diffusion
+  /// distance), before the persistence test.
+  std::vector<std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> > frame_feature_points;
   /// Per frame, per node of its graph: its label in the sequence-wide
   /// numbering (`consistent_labels()`): the id of the sequence-wide region it
   /// overlaps most, matched one to one, or an extra label from
@@ -306,7 +406,8 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   if(nf == 0) throw Bad_input(Input_problem::empty_mesh, "the sequence has no frame");
 
   Kinematic_sequence_result<TriangleMesh> out;
-  const Crossed_extrema_features features(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
+  const double epsilon = choose_parameter(get_parameter(np, internal_np::epsilon), 0.05);
+  const Crossed_extrema_features features(epsilon,
                                           choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
   const Mean_diffusion_eccentricity mapping;
   const Interval_graph builder(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
@@ -315,75 +416,150 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   const Spectrum_options spectrum_options = internal::spectrum_options(np);
   const Diffusion_options diffusion_options = internal::diffusion_options(np);
   const int rings = choose_parameter(get_parameter(np, internal_np::jet_fitting_rings), 2);
+  std::vector<const TriangleMesh*> frame;
+  for(const TriangleMesh& tm : frames) frame.push_back(&tm);
+  out.frames.resize(nf);
 
+  // Pass 0: check every frame and give its stiffness pattern to the eigen
+  // solvers, so that all frames are factored with one ordering (one symbolic
+  // analysis per component, and identical frames give identical results
+  // wherever they are in the sequence).
   std::shared_ptr<Laplace_beltrami_spectrum> spectrum;
-  std::vector<std::array<Index, 3> > faces0;
-  std::vector<double> mean_mu, mean_kmin;
-  std::size_t f = 0;
-  for(const TriangleMesh& tm : frames) {
-    Skeleton_result<TriangleMesh> r;
-    internal::Stage_timer timer(r.timings, progress);
-    check_input(tm, np);
-    const Indexed_mesh<TriangleMesh> mesh(tm, np);
-    if(f == 0) {
-      faces0 = internal::canonical_faces(mesh);
-    } else if(internal::canonical_faces(mesh) != faces0) {
-      throw Bad_input(Input_problem::different_connectivity,
-                      "frame " + std::to_string(f) + " does not have the faces of frame 0 (" +
-                        std::to_string(mesh.number_of_vertices()) + " vertices, " + std::to_string(num_faces(tm)) +
-                        " faces)");
-    }
-    timer.done("setup");
-    if(f == 0)
-      spectrum = std::make_shared<Laplace_beltrami_spectrum>(mesh.arrays(), mesh.components(),
-                                                             mesh.number_of_components(), spectrum_options);
-    else
-      spectrum->update(mesh.arrays());
-    const Diffusion_distance<TriangleMesh> diffusion(tm, std::shared_ptr<const Laplace_beltrami_spectrum>(spectrum),
-                                                     diffusion_options);
-    timer.done("eigenpairs");
-    const std::vector<double> kmin = Principal_curvatures<TriangleMesh>(tm, mesh.shared_arrays(), rings).minimum_values();
-    timer.done("curvature");
-    const internal::Checked_distance<Diffusion_distance<TriangleMesh> > d{diffusion,
-                                                                          std::size_t(mesh.number_of_vertices())};
-    const internal::Given_kmin_refinement given{refine ? &refinement : nullptr, &kmin};
-    internal::compose_on(mesh, features, mapping, builder, given, d, np, timer, r);
-
-    if(f == 0) mean_mu.assign(r.function.size(), 0.), mean_kmin.assign(kmin.size(), 0.);
-    for(std::size_t v = 0; v < mean_mu.size(); ++v) mean_mu[v] += r.function[v], mean_kmin[v] += kmin[v];
-    out.frames.push_back(std::move(r));
-    ++f;
-    if(progress) progress("frames", double(f) / double(nf));
-  }
-  out.symbolic_analyses = spectrum->number_of_analyses();
-
-  // The sequence-wide segmentation, on the first frame.
+  std::vector<std::unique_ptr<const Indexed_mesh<TriangleMesh> > > mesh(nf);
   {
-    Skeleton_result<TriangleMesh>& r = out.sequence;
     internal::Stage_timer timer(out.timings, progress);
-    const TriangleMesh& tm0 = *std::begin(frames);
-    const Indexed_mesh<TriangleMesh> mesh(tm0, np);
-    r.vertex_index_map = CGAL::get_initialized_vertex_index_map(tm0);
-    r.face_index_map = CGAL::get_initialized_face_index_map(tm0);
-    for(double& x : mean_mu) x /= double(nf);
-    for(double& x : mean_kmin) x /= double(nf);
-    r.function = mean_mu;
-    r.feature_points = out.frames.front().feature_points;
-    Region_graph g = builder.build(mesh.arrays(), mean_mu, nullptr);
-    r.reeb_graph_nodes = g.nodes.size();
-    timer.done("sequence_graph");
-    if(refine) refinement.refine(mesh.arrays(), mean_mu, mean_kmin, g);
-    timer.done("sequence_refinement");
-    region_graph_to_skeleton(mesh, g, r.skeleton);
-    r.vertex_node.assign(g.owner.begin(), g.owner.end());
-    internal::assign_face_nodes(mesh, g, r);
+    std::vector<std::array<Index, 3> > faces0;
+    for(std::size_t f = 0; f < nf; ++f) {
+      check_input(*frame[f], np);
+      mesh[f].reset(new Indexed_mesh<TriangleMesh>(*frame[f], np));
+      if(f == 0) {
+        faces0 = internal::canonical_faces(*mesh[f]);
+        spectrum = std::make_shared<Laplace_beltrami_spectrum>(mesh[f]->components(), mesh[f]->number_of_components(),
+                                                               mesh[f]->number_of_vertices(), spectrum_options);
+      } else if(internal::canonical_faces(*mesh[f]) != faces0) {
+        throw Bad_input(Input_problem::different_connectivity,
+                        "frame " + std::to_string(f) + " does not have the faces of frame 0 (it has " +
+                          std::to_string(mesh[f]->number_of_vertices()) + " vertices and " +
+                          std::to_string(num_faces(*frame[f])) + " faces)");
+      }
+      spectrum->include_pattern(mesh[f]->arrays());
+    }
+    timer.done("check_and_patterns");
+  }
+  const Indexed_mesh<TriangleMesh>& mesh0 = *mesh[0];
+  const std::vector<Index>& component = mesh0.components();
+  const Index nc = mesh0.number_of_components();
+  const std::size_t n = std::size_t(mesh0.number_of_vertices());
 
+  // Pass 1, per frame: eigenpairs, diffusion distance, its own feature
+  // points, and how far every vertex is from them (in units of the frame's
+  // diameter), K_min.
+  std::vector<std::unique_ptr<const Diffusion_distance<TriangleMesh> > > diffusion(nf);
+  std::vector<std::vector<Index> > own_points(nf);
+  std::vector<std::vector<double> > near_own(nf), kmin(nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    Skeleton_result<TriangleMesh>& r = out.frames[f];
+    internal::Stage_timer timer(r.timings, progress);
+    spectrum->update(mesh[f]->arrays());
+    diffusion[f].reset(new Diffusion_distance<TriangleMesh>(
+      *frame[f], std::shared_ptr<const Laplace_beltrami_spectrum>(spectrum), diffusion_options));
+    timer.done("eigenpairs");
+    const internal::Checked_distance<Diffusion_distance<TriangleMesh> > d{*diffusion[f], n};
+    own_points[f] = internal::checked_feature_points(features(*mesh[f], d), Index(n));
+    out.frame_feature_points.emplace_back();
+    for(Index v : own_points[f]) out.frame_feature_points.back().push_back(mesh[f]->vertex(v));
+    std::vector<double> to_points;
+    d(own_points[f], to_points);
+    const std::vector<double> diameter = internal::component_diameters(component, nc, Index(n), d);
+    near_own[f].resize(n);
+    for(std::size_t v = 0; v < n; ++v)
+      near_own[f][v] = diameter[component[v]] > 0. ? to_points[v] / diameter[component[v]] : 0.;
+    timer.done("feature_points");
+    kmin[f] = Principal_curvatures<TriangleMesh>(*frame[f], mesh[f]->shared_arrays(), rings).minimum_values();
+    timer.done("curvature");
+    if(progress) progress("frames", 0.5 * double(f + 1) / double(nf));
+  }
+
+  // The kinematic feature points: those of any frame that are within
+  // epsilon (of the diameter) of a feature point in at least half of the
+  // frames, most persistent first, one per epsilon-neighbourhood.
+  const std::vector<Index> points =
+    internal::persistent_feature_points(own_points, near_own, *diffusion[0], component, nc, epsilon);
+
+  // Pass 2: mu of every frame on the kinematic feature points; their mean.
+  std::vector<std::vector<double> > mu(nf);
+  std::vector<double> mean_mu(n, 0.), mean_kmin(n, 0.);
+  for(std::size_t f = 0; f < nf; ++f) {
+    const internal::Checked_distance<Diffusion_distance<TriangleMesh> > d{*diffusion[f], n};
+    mu[f] = mapping(*mesh[f], d, points).function;
+    for(std::size_t v = 0; v < n; ++v) mean_mu[v] += mu[f][v] / double(nf), mean_kmin[v] += kmin[f][v] / double(nf);
+  }
+
+  // The sequence-wide segmentation, on the first frame: its interval
+  // boundaries are the ones every frame is cut at.
+  internal::Interval_graph_statistics sequence_levels;
+  Region_graph sequence_graph = builder.build(mesh0.arrays(), mean_mu, &sequence_levels);
+  out.sequence.reeb_graph_nodes = sequence_graph.nodes.size();
+
+  // Pass 3, per frame: its own graph, cut where the sequence-wide one is
+  // (at the same quantiles of mu).
+  std::vector<Region_graph> graphs(nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    internal::Stage_timer timer(out.frames[f].timings, progress);
+    const std::vector<std::vector<double> > levels =
+      internal::transported_levels(sequence_levels.levels, mean_mu, mu[f], component, nc);
+    graphs[f] = builder.build(mesh[f]->arrays(), mu[f], nullptr, &levels);
+    out.frames[f].reeb_graph_nodes = graphs[f].nodes.size();
+    timer.done("sweep");
+  }
+
+  // The boundary refinement, consistent over the sequence: the sequence-wide
+  // boundaries move to the deepest concavity of the mean K_min; each frame's
+  // boundary between the regions that carry the same two labels moves by the
+  // same candidate step (fewer if that is not a collar in the frame); the
+  // others find their own concavity.
+  auto label_frames = [&]() {
     std::vector<std::vector<std::size_t> > owners;
     std::vector<std::size_t> counts;
-    for(const auto& fr : out.frames) owners.push_back(fr.vertex_node), counts.push_back(num_vertices(fr.skeleton));
-    out.frame_labels = consistent_labels(r.vertex_node, num_vertices(r.skeleton), owners, counts, out.number_of_labels);
-    timer.done("labels");
+    for(std::size_t f = 0; f < nf; ++f)
+      owners.emplace_back(graphs[f].owner.begin(), graphs[f].owner.end()), counts.push_back(graphs[f].nodes.size());
+    return consistent_labels(std::vector<std::size_t>(sequence_graph.owner.begin(), sequence_graph.owner.end()),
+                             sequence_graph.nodes.size(), owners, counts, out.number_of_labels);
+  };
+  if(refine) {
+    internal::Stage_timer timer(out.timings, progress);
+    const std::vector<std::vector<std::size_t> > labels = label_frames();
+    const std::vector<internal::Boundary_move> moves =
+      refinement.refine(mesh0.arrays(), mean_mu, mean_kmin, sequence_graph);
+    timer.done("sequence_refinement");
+    for(std::size_t f = 0; f < nf; ++f) {
+      internal::Stage_timer frame_timer(out.frames[f].timings, progress);
+      auto same_step = [&](Index lower, Index upper, int& step) {
+        const std::size_t a = labels[f][std::size_t(lower)], b = labels[f][std::size_t(upper)];
+        for(const internal::Boundary_move& m : moves)
+          if(std::size_t(m.lower) == a && std::size_t(m.upper) == b) return step = m.step, true;
+        return false;
+      };
+      refinement.refine(mesh[f]->arrays(), mu[f], mean_kmin, graphs[f], same_step);
+      frame_timer.done("refinement");
+    }
   }
+  {
+    internal::Stage_timer timer(out.timings, progress);
+    Skeleton_result<TriangleMesh>& r = out.sequence;
+    r.function = mean_mu;
+    for(Index v : points) r.feature_points.push_back(mesh0.vertex(v));
+    internal::finish_result(mesh0, sequence_graph, r);
+    for(std::size_t f = 0; f < nf; ++f) {
+      Skeleton_result<TriangleMesh>& rf = out.frames[f];
+      rf.function = mu[f];
+      for(Index v : points) rf.feature_points.push_back(mesh[f]->vertex(v));
+      internal::finish_result(*mesh[f], graphs[f], rf);
+    }
+    out.frame_labels = label_frames();
+    timer.done("output_and_labels");
+  }
+  out.symbolic_analyses = spectrum->number_of_analyses();
   return out;
 }
 

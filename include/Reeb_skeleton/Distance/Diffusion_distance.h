@@ -121,23 +121,21 @@ public:
                   double radius = internal::infinity()) const
   {
     const Diffusion_embedding& e = *embedding_;
-    const std::size_t n = std::size_t(spectrum_->number_of_vertices());
-    const index nc = spectrum_->number_of_components();
-    d.assign(n, internal::infinity());
+    const index nc = e.number_of_components();
+    d.assign(std::size_t(e.number_of_vertices()), internal::infinity());
     // Sources per component, deduplicated and sorted (the result does not
     // depend on their order).
-    std::vector<std::vector<index> > by_component(nc);
+    std::vector<std::vector<index> > by_component((std::size_t(nc)));
     for(index s : sources) by_component[e.component(s)].push_back(s);
     for(auto& s : by_component) {
       std::sort(s.begin(), s.end());
       s.erase(std::unique(s.begin(), s.end()), s.end());
     }
     const double r2 = radius * radius;
-    for(const Component_spectrum& c : spectrum_->components()) {
-      if(c.vertices.empty()) continue;
-      const std::vector<index>& s = by_component[e.component(c.vertices.front())];
+    for(index c = 0; c < nc; ++c) {
+      const std::vector<index>& s = by_component[c];
       if(s.empty()) continue;
-      for(index v : c.vertices) {
+      for(index v : e.vertices_of_component(c)) {
         double best = r2;
         for(index x : s) best = (std::min)(best, e.squared_distance(v, x, best));
         if(best < r2) d[v] = std::sqrt(best);
@@ -146,6 +144,9 @@ public:
     }
   }
 
+  /// The spectrum the distances were computed from.  For a distance built
+  /// on a spectrum that its owner updates (the frames of a sequence), this is
+  /// the updated one; the distances stay those of the construction.
   const Laplace_beltrami_spectrum& spectrum() const { return *spectrum_; }
   const std::shared_ptr<const Laplace_beltrami_spectrum>& shared_spectrum() const { return spectrum_; }
   const Diffusion_embedding& embedding() const { return *embedding_; }

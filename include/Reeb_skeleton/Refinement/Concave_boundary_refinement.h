@@ -16,6 +16,7 @@
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -73,12 +74,14 @@ public:
   }
 
   /// The same on arrays, with K_min given; returns what each boundary did.
+  /// `forced(lower, upper, step)`: see `internal::Concave_boundaries::run()`.
   std::vector<internal::Boundary_move> refine(const Mesh_arrays& a, const std::vector<double>& f,
-                                              const std::vector<double>& kmin, Region_graph& g) const
+                                              const std::vector<double>& kmin, Region_graph& g,
+                                              std::function<bool(Index, Index, int&)> forced = {}) const
   {
     const internal::Triangle_arrays t = internal::make_triangle_arrays(a);
     internal::Concave_boundaries boundaries(a, t, f, kmin, options_);
-    return boundaries.run(g);
+    return boundaries.run(g, std::move(forced));
   }
 
 private:

@@ -26,9 +26,14 @@ namespace Reeb_skeleton {
 ///   region, then lower reference region), so that a vertex keeps its label
 ///   wherever its region persists;
 /// - a frame region left without a match (the frame has more regions there)
-///   takes an extra label, numbered from the number of reference regions
-///   up: the extra label of an earlier frame whose region it shares most of
-///   its vertices with, if that is more than half of them, else a new one.
+///   that has more than half of its vertices in one reference region (the
+///   frame splits that region) takes that region's label;
+/// - any other takes an extra label, numbered from the number of reference
+///   regions up: the extra label of an earlier frame whose region it shares
+///   more than half of its vertices with, else a new one.
+///
+/// So labels are unique within a frame except for the pieces of a split
+/// region, which share the region's label.
 ///
 /// `reference[v]` and `frames[f][v]` are the regions of vertex `v`
 /// (0 .. `reference_regions - 1`, 0 .. `frame_regions[f] - 1`).  Returns, per
@@ -74,9 +79,15 @@ consistent_labels(const std::vector<std::size_t>& reference, std::size_t referen
       label[r] = s;
       taken[s] = 1;
     }
-    // Unmatched regions: an earlier extra label, or a new one.
+    // Unmatched regions: a piece of a reference region (most of its
+    // vertices lie in one: a region that this frame splits) takes its label;
+    // else an earlier extra label, or a new one.
     std::vector<std::size_t> size(nr, 0);
     for(std::size_t v = 0; v < n; ++v) ++size[own[v]];
+    for(const auto& p : pairs) {
+      const std::size_t r = std::get<0>(p);
+      if(label[r] == none && 2 * std::get<2>(p) > size[r]) label[r] = std::get<1>(p);
+    }
     std::vector<char> extra_taken(extra.size(), 0);
     for(std::size_t r = 0; r < nr; ++r) {
       if(label[r] != none) continue;

@@ -76,6 +76,7 @@ public:
       throw Bad_input(Input_problem::invalid_parameter, "the diffusion time range must satisfy 0 < t1 <= t2");
     const std::vector<Component_spectrum>& cs = spectrum.components();
     component_ = spectrum.component();
+    number_of_vertices_ = spectrum.number_of_vertices();
     const std::size_t n = component_.size();
     local_.assign(n, 0);
     components_.resize(cs.size());
@@ -84,6 +85,7 @@ public:
       for(std::size_t i = 0; i < cs[c].vertices.size(); ++i) local_[cs[c].vertices[i]] = index(i);
       const Eigen::VectorXd& lambda = cs[c].eigenpairs.values;
       Component& out = components_[c];
+      out.vertices = cs[c].vertices;
       out.area = cs[c].area;
       out.offset = total;
       const Eigen::Index k = lambda.size();
@@ -125,6 +127,11 @@ public:
     return coordinates_.data() + c.offset + std::size_t(local_[v]) * c.dimension;
   }
   std::size_t dimension(index v) const { return components_[component_[v]].dimension; }
+  /// Number of (real) vertices and of connected components.
+  index number_of_vertices() const { return number_of_vertices_; }
+  index number_of_components() const { return index(components_.size()); }
+  /// The vertices of component `c`, increasing.
+  const std::vector<index>& vertices_of_component(index c) const { return components_[c].vertices; }
   index component(index v) const { return component_[v]; }
   double area_of_component(index c) const { return components_[c].area; }
   double t1(index c) const { return components_[c].t1; }
@@ -154,6 +161,7 @@ private:
   struct Component
   {
     double area = 0., t1 = 0., t2 = 0.;
+    std::vector<index> vertices;
     std::vector<double> weight;
     Eigen::Index first = 0;    // column of the first eigenvector used
     std::size_t dimension = 0;
@@ -161,6 +169,7 @@ private:
   };
 
   std::vector<index> component_, local_;
+  index number_of_vertices_ = 0;
   std::vector<Component> components_;
   std::vector<double> coordinates_;
 };

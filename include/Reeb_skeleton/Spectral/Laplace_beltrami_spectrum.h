@@ -69,14 +69,32 @@ public:
     : options_(options), component_(std::move(component)), number_of_components_(number_of_components),
       number_of_vertices_(a.number_of_real_vertices)
   {
-    if(options_.number_of_eigenpairs < 2)
-      throw Bad_input(Input_problem::invalid_parameter,
-                      "number_of_eigenpairs must be at least 2, got " + std::to_string(options_.number_of_eigenpairs));
-    if(!(options_.spectral_shift > 0.))
-      throw Bad_input(Input_problem::invalid_parameter,
-                      "spectral_shift must be > 0, got " + std::to_string(options_.spectral_shift));
+    check_options();
     for(index c = 0; c < number_of_components_; ++c) solvers_.emplace_back(options_.solver);
     update(a);
+  }
+
+  /// For the frames of a sequence: a spectrum with nothing computed yet, for
+  /// meshes whose components are `component` (of `a`'s connectivity), to be
+  /// given every frame's pattern (`include_pattern()`) and then computed
+  /// frame by frame (`update()`), all with one ordering.
+  Laplace_beltrami_spectrum(std::vector<index> component, index number_of_components, index number_of_vertices,
+                            const Spectrum_options& options)
+    : options_(options), component_(std::move(component)), number_of_components_(number_of_components),
+      number_of_vertices_(number_of_vertices)
+  {
+    check_options();
+    for(index c = 0; c < number_of_components_; ++c) solvers_.emplace_back(options_.solver);
+  }
+
+  /// Adds the stiffness pattern of the frame `a` (same connectivity) to the
+  /// pattern every later factorisation uses.
+  void include_pattern(const Mesh_arrays& a)
+  {
+    check_connectivity(a);
+    const std::vector<Cotangent_laplacian> L =
+      cotangent_laplacians(a, component_, number_of_components_, options_.triangulation);
+    for(std::size_t c = 0; c < L.size(); ++c) solvers_[c].add_pattern(L[c].stiffness);
   }
 
   /// Recomputes every eigenpair for the points of `a`, whose connectivity
@@ -84,10 +102,7 @@ public:
   /// halfedge counts; a full check is `same_connectivity()`'s job).
   void update(const Mesh_arrays& a)
   {
-    if(index(component_.size()) != a.number_of_vertices || number_of_vertices_ != a.number_of_real_vertices)
-      throw Bad_input(Input_problem::invalid_parameter, "Laplace_beltrami_spectrum::update: the mesh has " +
-                                                          std::to_string(a.number_of_real_vertices) +
-                                                          " vertices, not the connectivity of the spectrum");
+    check_connectivity(a);
     std::vector<Cotangent_laplacian> L =
       cotangent_laplacians(a, component_, number_of_components_, options_.triangulation);
     components_.resize(L.size());
@@ -122,6 +137,24 @@ public:
   }
 
 private:
+  void check_options() const
+  {
+    if(options_.number_of_eigenpairs < 2)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "number_of_eigenpairs must be at least 2, got " + std::to_string(options_.number_of_eigenpairs));
+    if(!(options_.spectral_shift > 0.))
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "spectral_shift must be > 0, got " + std::to_string(options_.spectral_shift));
+  }
+
+  void check_connectivity(const Mesh_arrays& a) const
+  {
+    if(index(component_.size()) != a.number_of_vertices || number_of_vertices_ != a.number_of_real_vertices)
+      throw Bad_input(Input_problem::different_connectivity,
+                      "Laplace_beltrami_spectrum: the mesh has " + std::to_string(a.number_of_real_vertices) +
+                        " vertices, not the connectivity of the spectrum");
+  }
+
   Spectrum_options options_;
   std::vector<index> component_;
   index number_of_components_;

@@ -155,6 +155,23 @@ public:
     return r;
   }
 
+  /// Adds the stored entries of `S` to the pattern the next factorisation
+  /// is analysed on (a matrix of another size replaces it).  Giving the
+  /// patterns of every frame of a sequence first makes them all factored
+  /// with one ordering, so that identical frames give identical results
+  /// wherever they are in the sequence.
+  void add_pattern(const Sparse_matrix& S)
+  {
+    if(S.rows() == pattern_.rows() && pattern_.nonZeros() != 0) {
+      Sparse_matrix u = pattern_ + S; // the union of the patterns
+      pattern_ = std::move(u);
+    } else {
+      pattern_ = S;
+    }
+    pattern_.makeCompressed();
+    analysed_ = false;
+  }
+
   /// Full symbolic analyses done so far (one per new pattern).
   std::size_t number_of_analyses() const { return analyses_; }
   /// Numeric factorisations done so far (one per sparse solve).
@@ -184,7 +201,7 @@ private:
   // Whether every stored entry of `S` is in `pattern_`.
   bool in_pattern(const Sparse_matrix& S) const
   {
-    if(!analysed_ || S.rows() != pattern_.rows()) return false;
+    if(S.rows() != pattern_.rows() || pattern_.nonZeros() == 0) return false;
     for(Eigen::Index j = 0; j < S.outerSize(); ++j) {
       Sparse_matrix::InnerIterator p(pattern_, j);
       for(Sparse_matrix::InnerIterator s(S, j); s; ++s) {
@@ -197,14 +214,8 @@ private:
 
   void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
   {
-    if(!in_pattern(S)) {
-      if(analysed_ && S.rows() == pattern_.rows()) {
-        Sparse_matrix u = pattern_ + S; // union of the patterns
-        pattern_ = u;
-      } else {
-        pattern_ = S;
-      }
-      pattern_.makeCompressed();
+    if(!in_pattern(S)) add_pattern(S);
+    if(!analysed_) {
       ldlt_->analyzePattern(pattern_);
       analysed_ = true;
       ++analyses_;

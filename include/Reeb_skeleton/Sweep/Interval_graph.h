@@ -62,12 +62,17 @@ public:
     return build(mesh.arrays(), m.function, nullptr);
   }
 
-  /// The same on arrays, with the counts of what the merging did.
+  /// The same on arrays, with the counts of what the merging did; with
+  /// `levels` (per connected component, interval boundaries), the intervals
+  /// are those boundaries, not merged (what a mesh sequence uses to cut every
+  /// frame where the sequence-wide segmentation is cut).
   Region_graph build(const Mesh_arrays& a, const std::vector<double>& f,
-                     internal::Interval_graph_statistics* statistics) const
+                     internal::Interval_graph_statistics* statistics,
+                     const std::vector<std::vector<double> >* levels = nullptr) const
   {
     internal::Interval_graph_options o;
     o.number_of_intervals = n_;
+    o.levels = levels;
     return internal::build_interval_graph(a, f, o, statistics);
   }
 

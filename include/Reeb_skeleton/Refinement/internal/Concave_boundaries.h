@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -45,6 +46,7 @@ struct Boundary_move
   double energy = 0.;                       ///< E at the chosen level
   double original_energy = 0.;              ///< E at the original level
   std::size_t moved = 0;                    ///< vertices that changed node
+  int step = 0;                             ///< candidate chosen: +l into the upper region, -l into the lower one
 };
 
 class Concave_boundaries
@@ -59,9 +61,14 @@ public:
 
   /// Moves every boundary of `g` in turn (pairs of adjacent nodes, in order
   /// of their first arc) and updates the owners, the nodes' vertices and
-  /// ranges and the drawing.
-  std::vector<Boundary_move> run(Region_graph& g)
+  /// ranges and the drawing.  `forced(lower, upper, step)`, if given and
+  /// true for a boundary, imposes its candidate `step` instead of the
+  /// deepest concavity (the closest valid one towards the boundary if that
+  /// one is not a collar): how a mesh sequence moves every frame's boundary
+  /// where the sequence-wide one moved.
+  std::vector<Boundary_move> run(Region_graph& g, std::function<bool(index, index, int&)> forced = {})
   {
+    forced_ = std::move(forced);
     std::vector<Boundary_move> moves;
     std::vector<std::pair<index, index> > pairs;
     for(const auto& e : g.arcs) {
@@ -274,14 +281,18 @@ private:
     m.original_energy = m.energy = energy(g, in_a, B, c0, curves0, centroid0);
     if(curves0 == 0) return false;
 
+    int imposed = 0;
+    const bool is_forced = forced_ && forced_(A, B, imposed);
     std::vector<index> best_band, b;
     bool best_up = true;
     for(int side = 0; side < 2; ++side) {
       const bool up = side == 0; // up: into B, the band leaves B for A
+      if(is_forced && (imposed == 0 || (imposed > 0) != up)) continue;
       const index region = up ? B : A, other = up ? A : B;
       const double extent = up ? g.nodes[B].f_max - c0 : c0 - g.nodes[A].f_min;
       if(!(extent > 0.)) continue;
-      for(std::size_t l = 1; l <= opt_.levels; ++l) {
+      const std::size_t last = is_forced ? std::size_t(imposed > 0 ? imposed : -imposed) : opt_.levels;
+      for(std::size_t l = 1; l <= last; ++l) {
         const double level = up ? c0 + opt_.window * extent * double(l) / double(opt_.levels)
                                 : c0 - opt_.window * extent * double(l) / double(opt_.levels);
         if(!band(g, region, other, up ? i2 : i1, level, up, b)) break;
@@ -305,9 +316,10 @@ private:
         }
         if(curves != curves0) break;
         const double d = std::abs(level - c0);
-        if(e < m.energy || (e == m.energy && d < std::abs(m.new_level - c0))) {
+        if(is_forced || e < m.energy || (e == m.energy && d < std::abs(m.new_level - c0))) {
           m.energy = e, m.new_level = level;
           best_band = b, best_up = up;
+          m.step = up ? int(l) : -int(l);
         }
       }
     }
@@ -386,6 +398,7 @@ private:
   const std::vector<double>& f_;
   const std::vector<double>& k_;
   Concave_boundary_options opt_;
+  std::function<bool(index, index, int&)> forced_;
   std::vector<int> mark_;
   int stamp_ = 0;
   mutable Region_graph scratch_;

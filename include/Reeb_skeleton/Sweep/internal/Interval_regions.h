@@ -54,12 +54,17 @@ struct Interval_graph_statistics
   std::size_t handle_cuts = 0;         ///< cuts made to take handles out of regions
   std::size_t regions_with_handles = 0; ///< left when `max_cuts` ran out (0 normally)
   std::size_t empty_regions = 0;       ///< regions that hold no vertex (thin bands)
+  /// Per component: the final interval boundaries, from its minimum to its maximum.
+  std::vector<std::vector<double> > levels;
 };
 
 struct Interval_graph_options
 {
   std::size_t number_of_intervals = 16;
   std::size_t max_cuts = 64; ///< per component
+  /// If not null: per component, the interior interval boundaries to use as
+  /// they are (no equal intervals, no merging; handle cuts still apply).
+  const std::vector<std::vector<double> >* levels = nullptr;
 };
 
 class Interval_regions
@@ -326,13 +331,25 @@ private:
 
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for(index v : vertices) lo = (std::min)(lo, f_[v]), hi = (std::max)(hi, f_[v]);
-    const std::size_t m = (hi > lo && !faces.empty()) ? (std::max)(std::size_t(1), opt.number_of_intervals) : 1;
     Partition base;
-    for(std::size_t j = 0; j <= m; ++j)
-      base.levels.push_back(j == m ? hi : lo + (hi - lo) * double(j) / double(m));
-    base.locked.assign(base.levels.size(), 0);
-    base.locked.front() = base.locked.back() = 1;
-    st.initial_intervals += m;
+    if(opt.levels && std::size_t(c) < opt.levels->size()) {
+      // Given boundaries, kept: the ones strictly inside (lo, hi), in order.
+      base.levels.push_back(lo);
+      std::vector<double> given = (*opt.levels)[c];
+      std::sort(given.begin(), given.end());
+      for(double x : given)
+        if(x > lo && x < hi && x > base.levels.back()) base.levels.push_back(x);
+      base.levels.push_back(hi);
+      base.locked.assign(base.levels.size(), 1);
+    } else {
+      const std::size_t m = (hi > lo && !faces.empty()) ? (std::max)(std::size_t(1), opt.number_of_intervals) : 1;
+      for(std::size_t j = 0; j <= m; ++j)
+        base.levels.push_back(j == m ? hi : lo + (hi - lo) * double(j) / double(m));
+      base.locked.assign(base.levels.size(), 0);
+      base.locked.front() = base.locked.back() = 1;
+    }
+    if(!(hi > lo)) base.levels.assign(2, lo), base.locked.assign(2, 1);
+    st.initial_intervals += base.levels.size() - 1;
 
     Partition part = base;
     Pieces p = merge(part, faces, local_of_face);
@@ -381,6 +398,8 @@ private:
     }
     st.handle_cuts += cuts;
     st.final_intervals += part.intervals();
+    if(st.levels.size() <= std::size_t(c)) st.levels.resize(std::size_t(c) + 1);
+    st.levels[c] = part.levels;
 
     // Output: regions -> nodes (numbered after those of earlier components).
     const index first = index(g.nodes.size());

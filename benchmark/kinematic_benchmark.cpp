@@ -1,0 +1,227 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The kinematic Reeb graph on the mesh sequences of the shared collection,
+// in the layout of the paper's Table 1 (model, vertices, frames, regions,
+// time per frame, whole sequence), against, in the same run and on the same
+// matrices (the first frame's cotangent Laplacian, same k, shift, basis,
+// tolerance and start vector):
+// - a bare Spectra shift-invert solve whose operator factors S - sigma M
+//   with Eigen's SimplicialLDLT from scratch ("bare_ldlt");
+// - Spectra's default operator, SymShiftInvert, which factors with SparseLU
+//   ("sparselu").
+//
+//   kinematic_benchmark [SHARED_DATA_DIR] [--quick]
+//
+// Goals (issue 11): the whole per-frame pipeline (Laplacian, eigenpairs,
+// feature points, mu, graph, refinement) within 1.5x the bare SimplicialLDLT
+// solve; our eigen solve no slower than the SparseLU default; later frames
+// of a sequence cheaper than the first (the symbolic factorisation is kept).
+// Paper (Intel Core i3 M350, 2.23 GHz): horse 8,431 vertices, 47 frames,
+// 26 regions, 181 s (3.85 s per frame); cat 7,207, 10, 20, 34 s.
+//
+// Prints JSON lines:
+//   {"bench":"kinematic_solve","model":...,"solver":"ours|bare_ldlt|sparselu","seconds":...,"restarts":...}
+//   {"bench":"kinematic_frame","model":...,"frame":...,"seconds":...,"eigenpairs":...}
+//   {"bench":"kinematic","model":...,"vertices":...,"frames":...,"regions":...,"time_per_frame":...,
+//    "whole_sequence":..., "pipeline_over_bare_ldlt":..., "ours_over_sparselu":...,
+//    "later_over_first_eigenpairs":..., "paper_time_per_frame":...}
+// then the table.  Every solve time is the best of two runs; single-threaded.
+
+#include "benchmark_support.h"
+
+#include <Reeb_skeleton/IO/read_mesh.h>
+#include <Reeb_skeleton/Spectral/Cotangent_laplacian.h>
+#include <Reeb_skeleton/Spectral/Shift_invert_eigensolver.h>
+#include <Reeb_skeleton/kinematic_reeb_graph.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/SparseCholesky>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/MatOp/SymShiftInvert.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace RS = Reeb_skeleton;
+namespace B = Reeb_skeleton::benchmark;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Eigen::SparseMatrix<double> Sparse;
+
+const std::size_t k = 100;
+const double tolerance = 1e-10;
+
+// Spectra operator (S - sigma M)^-1 with a fresh SimplicialLDLT: what a user
+// of Spectra writes without the package.
+struct Bare_ldlt_op
+{
+  typedef double Scalar;
+  const Sparse* S;
+  const Sparse* M;
+  Eigen::SimplicialLDLT<Sparse> ldlt;
+  Eigen::Index rows() const { return S->rows(); }
+  Eigen::Index cols() const { return S->cols(); }
+  void set_shift(double sigma)
+  {
+    const Sparse A = *S - sigma * *M;
+    ldlt.compute(A);
+  }
+  void perform_op(const double* x, double* y) const
+  {
+    Eigen::Map<const Eigen::VectorXd> xv(x, rows());
+    Eigen::Map<Eigen::VectorXd>(y, rows()) = ldlt.solve(xv);
+  }
+};
+
+template <class Op, class BOp>
+std::pair<double, std::size_t> spectra_solve(Op& op, BOp& bop, double sigma, Eigen::Index n)
+{
+  const auto t = std::chrono::steady_clock::now();
+  Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> eigs(op, bop, Eigen::Index(k),
+                                                                               Eigen::Index(2 * k + 1), sigma);
+  const Eigen::VectorXd start = RS::internal::lanczos_start_vector(n);
+  eigs.init(start.data());
+  eigs.compute(Spectra::SortRule::LargestMagn, 1000, tolerance, Spectra::SortRule::SmallestAlge);
+  return {B::seconds_since(t), std::size_t(eigs.num_iterations())};
+}
+
+void solve_line(const std::string& model, const char* solver, double seconds, std::size_t restarts)
+{
+  std::printf("{\"bench\":\"kinematic_solve\",\"model\":\"%s\",\"solver\":\"%s\",\"seconds\":%.4f,\"restarts\":%zu}\n",
+              model.c_str(), solver, seconds, restarts);
+  std::fflush(stdout);
+}
+
+struct Row
+{
+  std::string model;
+  std::size_t vertices = 0, frames = 0, regions = 0;
+  double per_frame = 0., whole = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., first = 0., later = 0.;
+  double paper = 0.;
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string dir = REEB_SKELETON_SHARED_DIR;
+  bool quick = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--quick") quick = true;
+    else dir = a;
+  }
+  B::print_build_line();
+  struct Sequence { std::string model, folder; double paper; };
+  const std::vector<Sequence> sequences = {{"horse_gallop", dir + "/sequences/horse_gallop", 181. / 47.},
+                                           {"cat_poses", dir + "/sequences/cat_poses", 34. / 10.}};
+  std::vector<Row> rows;
+  for(const Sequence& q : sequences) {
+    std::vector<std::string> files = B::mesh_files_in(q.folder, false);
+    // The cat's reference pose first, as the reference frame.
+    std::stable_partition(files.begin(), files.end(), [](const std::string& f) { return f.find("ref") != std::string::npos; });
+    if(files.empty()) continue;
+    if(quick && files.size() > 3) files.resize(3);
+    std::vector<Mesh> frames(files.size());
+    for(std::size_t f = 0; f < files.size(); ++f) RS::IO::read_mesh(q.folder + "/" + files[f], frames[f]);
+
+    Row row;
+    row.model = q.model;
+    row.vertices = num_vertices(frames[0]);
+    row.frames = frames.size();
+    row.paper = q.paper;
+
+    // The whole sequence.
+    {
+      const auto t = std::chrono::steady_clock::now();
+      const RS::Kinematic_sequence_result<Mesh> s = RS::kinematic_reeb_graph_sequence(frames);
+      row.whole = B::seconds_since(t);
+      row.per_frame = row.whole / double(frames.size());
+      row.regions = num_vertices(s.sequence.skeleton);
+      for(std::size_t f = 0; f < frames.size(); ++f) {
+        double total = 0., eigen = 0.;
+        for(const auto& st : s.frames[f].timings) {
+          total += st.second;
+          if(st.first == "eigenpairs") eigen += st.second;
+        }
+        std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"seconds\":%.4f,\"eigenpairs\":%.4f}\n",
+                    q.model.c_str(), f, total, eigen);
+        if(f == 0) row.first = eigen;
+        else row.later += eigen / double(frames.size() - 1);
+      }
+    }
+
+    // The first frame alone through the method: the per-frame pipeline.
+    row.pipeline = 1e300;
+    for(int rep = 0; rep < 2; ++rep) {
+      const auto t = std::chrono::steady_clock::now();
+      const RS::Skeleton_result<Mesh> r = RS::kinematic_reeb_graph(frames[0]);
+      row.pipeline = (std::min)(row.pipeline, B::seconds_since(t));
+    }
+
+    // The eigen solves on the first frame's matrices.
+    const RS::Indexed_mesh<Mesh> mesh(frames[0]);
+    const RS::Cotangent_laplacian L = RS::cotangent_laplacians(mesh.arrays(), mesh.components(),
+                                                              mesh.number_of_components())[0];
+    const double sigma = -0.01 / L.area;
+    Sparse M(L.mass.size(), L.mass.size());
+    M.reserve(Eigen::VectorXi::Constant(L.mass.size(), 1));
+    for(Eigen::Index i = 0; i < L.mass.size(); ++i) M.insert(i, i) = L.mass[i];
+    M.makeCompressed();
+    row.bare = row.sparselu = row.ours = 1e300;
+    for(int rep = 0; rep < 2; ++rep) {
+      {
+        Bare_ldlt_op op{&L.stiffness, &M, {}};
+        Spectra::SparseSymMatProd<double> bop(M);
+        const auto r = spectra_solve(op, bop, sigma, L.stiffness.rows());
+        row.bare = (std::min)(row.bare, r.first);
+        if(rep == 1) solve_line(q.model, "bare_ldlt", row.bare, r.second);
+      }
+      {
+        Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse> op(L.stiffness, M);
+        Spectra::SparseSymMatProd<double> bop(M);
+        const auto r = spectra_solve(op, bop, sigma, L.stiffness.rows());
+        row.sparselu = (std::min)(row.sparselu, r.first);
+        if(rep == 1) solve_line(q.model, "sparselu", row.sparselu, r.second);
+      }
+      {
+        const auto t = std::chrono::steady_clock::now();
+        RS::Shift_invert_eigensolver solver;
+        const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k);
+        row.ours = (std::min)(row.ours, B::seconds_since(t));
+        if(rep == 1) solve_line(q.model, "ours", row.ours, e.restarts);
+      }
+    }
+    std::printf("{\"bench\":\"kinematic\",\"model\":\"%s\",\"vertices\":%zu,\"frames\":%zu,\"regions\":%zu,"
+                "\"time_per_frame\":%.3f,\"whole_sequence\":%.3f,\"pipeline_one_frame\":%.3f,\"bare_ldlt\":%.3f,"
+                "\"sparselu\":%.3f,\"ours\":%.3f,\"pipeline_over_bare_ldlt\":%.3f,\"ours_over_sparselu\":%.3f,"
+                "\"first_frame_eigenpairs\":%.3f,\"later_frames_eigenpairs\":%.3f,\"later_over_first_eigenpairs\":%.3f,"
+                "\"paper_time_per_frame\":%.2f}\n",
+                row.model.c_str(), row.vertices, row.frames, row.regions, row.per_frame, row.whole, row.pipeline,
+                row.bare, row.sparselu, row.ours, row.pipeline / row.bare, row.ours / row.sparselu, row.first, row.later,
+                row.later / row.first, row.paper);
+    std::fflush(stdout);
+    rows.push_back(row);
+  }
+  if(rows.empty()) {
+    std::printf("{\"bench\":\"kinematic\",\"error\":\"no sequence under %s\"}\n", B::json_escape(dir).c_str());
+    return 0;
+  }
+  std::printf("\n| model | vertices | frames | regions | time per frame (s) | whole sequence (s) | paper per frame (s) |"
+              " one frame alone (s) | bare LDLT solve (s) | SparseLU solve (s) | our solve (s) | later / first eigen solve |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for(const Row& r : rows)
+    std::printf("| %s | %zu | %zu | %zu | %.2f | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", r.model.c_str(),
+                r.vertices, r.frames, r.regions, r.per_frame, r.whole, r.paper, r.pipeline, r.bare, r.sparselu, r.ours,
+                r.later / r.first);
+  return 0;
+}
