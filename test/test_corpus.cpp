@@ -8,10 +8,13 @@
 // stderr naming the problem.  Meshes are written here as text, so this TU
 // needs no CGAL header.
 
+#include "shared_data.h"
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
+
+#include <Reeb_skeleton/Refinement/low_pass_filter.h>
 
 #include <array>
 #include <cmath>
@@ -466,10 +469,7 @@ TEST_CASE("corpus: --repair, and the rejection that says it would fix the file",
 TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot", "[corpus][repair][shared]")
 {
   const std::string dir = std::string(REEB_SKELETON_SHARED_DIR) + "/articulated/";
-  if(slurp(dir + "teapot_newell.off").empty()) {
-    WARN("no shared data at " << REEB_SKELETON_SHARED_DIR << ": skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   for(const char* name : {"stanford_bunny_original.off", "teapot_newell.off"}) {
     const Cli_run plain = run_cli(quoted(dir + name) + " --quiet");
     INFO(name << ": " << plain.err);
@@ -478,4 +478,21 @@ TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot
   }
   check_repair_outputs(dir + "stanford_bunny_original.off", 1); // 1113 isolated vertices
   check_repair_outputs(dir + "teapot_newell.off", 2);            // 403 duplicate points, 1 non-manifold vertex
+}
+
+TEST_CASE("corpus: a huge low-pass cutoff keeps every frequency", "[corpus][options]")
+{
+  // --cutoff 2^63 once wrapped to 0 inside the filter (2 * cutoff overflowed)
+  // and gave the mean; the program now refuses it, and the filter is right.
+  std::vector<double> x;
+  for(int i = 0; i < 37; ++i) x.push_back(std::sin(0.7 * i) + 0.1 * (i % 5));
+  const std::vector<double> all = Reeb_skeleton::ideal_low_pass_filter(x, x.size());
+  for(std::size_t cutoff : {std::size_t(1) << 63, ~std::size_t(0), std::size_t(1000)}) {
+    const std::vector<double> y = Reeb_skeleton::ideal_low_pass_filter(x, cutoff);
+    REQUIRE(y.size() == x.size());
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      CHECK(y[i] == Approx(all[i]).margin(1e-12));
+      CHECK(y[i] == Approx(x[i]).margin(1e-9));
+    }
+  }
 }

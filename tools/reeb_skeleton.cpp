@@ -10,6 +10,7 @@
 
 #include "cli_options.h"
 #include "composition.h"
+#include "feature_classification_run.h"
 #include "input_numbering.h"
 #include "mesh_summary.h"
 #include "output_paths.h"
@@ -114,6 +115,7 @@ Composition composition_of(const Options& o)
   c.refine = o.refine;
   c.epsilon = o.epsilon;
   c.radii = o.radii;
+  c.fs_weight = o.fs_weight;
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
   return c.resolved();
@@ -131,6 +133,7 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
   }
+  if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
   if(!c.refine) {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
@@ -163,9 +166,10 @@ int run(const Options& o)
 
   const bool show_progress =
     !o.quiet && (o.progress == 1 || (o.progress == -1 && isatty(2) && summary.vertices > 100000));
+  if(o.method == "lai") return run_feature_classification(o, mesh, summary, input, timings);
   const Composition c = composition_of(o);
   const auto distance_start = std::chrono::steady_clock::now();
-  const Any_distance distance = make_distance(c.distance, mesh);
+  const Any_distance distance = make_distance(c.distance, mesh, c.fs_weight);
   timings.emplace_back("distance_setup", seconds_since(distance_start));
   const auto np = RS::parameters::progress(show_progress ? progress_printer() : RS::Progress_callback());
   const RS::Skeleton_result<Mesh> r = run_composition(mesh, c, distance, np);
@@ -247,7 +251,8 @@ int main(int argc, char** argv)
     std::cout << o.help_text;
     return 0;
   }
-  for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
+  if(o.method != "lai")
+    for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
   try {
     return o.mesh_type == "polyhedron" ? run<Polyhedron>(o) : run<Surface_mesh>(o);
   } catch(const RS::Bad_input& e) {

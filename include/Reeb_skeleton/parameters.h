@@ -78,8 +78,13 @@
   X(boundary_levels_t, boundary_levels, boundary_levels)                          \
   X(boundary_smoothing_t, boundary_smoothing, boundary_smoothing)
 
-// Feature-sensitive metric, integral invariants and feature classification (paper 003).
-#define REEB_SKELETON_FEATURE_PARAMETERS(X)
+// Feature-sensitive metric, integral invariants, feature classification and
+// editing (paper 003, SPEC section 4; doc/feature_classification.md).
+#define REEB_SKELETON_FEATURE_PARAMETERS(X)                                      \
+  X(fs_weight_t, fs_weight, fs_weight)                                            \
+  X(normal_scale_t, normal_scale, normal_scale)                                   \
+  X(invariant_radii_t, invariant_radii, invariant_radii)                          \
+  X(feature_options_t, feature_options, feature_options)
 
 // Robust feature points, constriction tests, part clean-up.
 #define REEB_SKELETON_QUALITY_PARAMETERS(X)
@@ -116,7 +121,9 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {                                                                              \
     return Named_function_parameters<K, CGAL::internal_np::X, self>(k, *this);  \
   }
+#ifndef DOXYGEN_RUNNING // the manual lists the package's setters, not CGAL's
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define REEB_SKELETON_MEMBER_SETTER(X, Y, Z)                                     \
@@ -142,7 +149,9 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   {                                                                              \
     return Named_function_parameters<K, CGAL::internal_np::X>(k);               \
   }
+#ifndef DOXYGEN_RUNNING // the manual lists the package's setters, not CGAL's
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define REEB_SKELETON_FREE_SETTER(X, Y, Z)                                       \
