@@ -85,8 +85,14 @@ TEST_CASE("Sphere: the first 100 area-normalised eigenvalues are l(l+1)", "[spec
 {
   // (The input triangulation is tested against the Delaunay one below.)
   for(RS::Laplacian_triangulation mode : {RS::Laplacian_triangulation::intrinsic_delaunay}) {
-    const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(40, 0.25, 7));
+    // Radius 3, not a power of two: the eigenpairs are computed on the
+    // normalised arrays (Mesh_arrays::scale) and checked in the input's unit.
+    const double R = 3.;
+    RT::Soup sphere = jittered_sphere(40, 0.25, 7);
+    for(Point& p : sphere.points) p = Point(R * p.x(), R * p.y(), R * p.z());
+    const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(sphere);
     Spectrum_of s(m);
+    REQUIRE(s.arrays.scale != 1.);
     RS::Spectrum_options o;
     o.triangulation = mode;
     const RS::Laplace_beltrami_spectrum spectrum(s.arrays, s.component, s.nc, o);
@@ -94,16 +100,26 @@ TEST_CASE("Sphere: the first 100 area-normalised eigenvalues are l(l+1)", "[spec
     const RS::Component_spectrum& c = spectrum.components()[0];
     const RS::Eigenpairs& e = c.eigenpairs;
     REQUIRE(e.values.size() == 100);
-    double worst = 0.;
+    // In the input's unit: lambda * scale^2, area / scale^2.
+    const double s2 = spectrum.scale() * spectrum.scale();
+    const double area = c.area / s2;
+    CHECK(area == Approx(4. * pi * R * R).epsilon(0.01));
+    double worst = 0., worst_unnormalised = 0.;
     std::size_t i = 0;
     for(int l = 0; l <= 9; ++l)
       for(int m2 = -l; m2 <= l; ++m2, ++i) {
-        const double normalised = e.values[Eigen::Index(i)] * c.area / (4. * pi);
+        const double lambda = e.values[Eigen::Index(i)] * s2;
+        const double normalised = lambda * area / (4. * pi);
         if(l == 0) CHECK(std::abs(normalised) < 1e-8);
-        else worst = (std::max)(worst, std::abs(normalised / (l * (l + 1.)) - 1.));
+        else {
+          worst = (std::max)(worst, std::abs(normalised / (l * (l + 1.)) - 1.));
+          worst_unnormalised = (std::max)(worst_unnormalised, std::abs(lambda * R * R / (l * (l + 1.)) - 1.));
+        }
       }
-    INFO("mode " << int(mode) << " worst relative error " << worst << " flips " << spectrum.number_of_flips());
+    INFO("mode " << int(mode) << " worst relative error " << worst << " (against l(l+1)/R^2 without the area "
+                 << worst_unnormalised << ") flips " << spectrum.number_of_flips());
     CHECK(worst < 0.01);
+    CHECK(worst_unnormalised < 0.015);
     // Residuals and M-orthonormality.
     RS::Cotangent_laplacian L = RS::cotangent_laplacians(s.arrays, s.component, s.nc, mode)[0];
     double residual = 0.;
@@ -186,7 +202,9 @@ TEST_CASE("Intrinsic Delaunay: non-negative weights, same area, better spectrum 
   CHECK(min_offdiagonal(idt.stiffness) >= -1e-12);      // none after the flips
   // The flips keep the surface: the same total area (up to rounding), and
   // S 1 = 0, S symmetric, on both.
-  CHECK(idt.area == Approx(RT::soup_area(soup)).epsilon(1e-12));
+  // (The Laplacian is built on the normalised arrays: areas times scale^2.)
+  const double s2 = s.arrays.scale * s.arrays.scale;
+  CHECK(idt.area / s2 == Approx(RT::soup_area(soup)).epsilon(1e-12));
   for(const RS::Cotangent_laplacian* L : {&input, &idt}) {
     const Eigen::VectorXd one = Eigen::VectorXd::Ones(L->stiffness.rows());
     CHECK((L->stiffness * one).cwiseAbs().maxCoeff() < 1e-9);
@@ -349,17 +367,38 @@ TEST_CASE("Diffusion_distance: similarity invariance, and little change from k =
   RT::Soup stretched = soup;
   for(Point& p : stretched.points) p = Point(2.5 * p.x(), p.y() * (1. + 0.3 * p.x()), 0.7 * p.z());
   const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(stretched);
-  Surface_mesh moved = m;
-  const double scale = 3.7;
-  RT::apply_similarity(moved, 99u, K::Vector_3(10., -4., 2.), scale);
-
-  const RS::Diffusion_distance<Surface_mesh> d(m), dm(moved);
-  const std::vector<double> x = diffusion_from(d, {17}), y = diffusion_from(dm, {17});
-  double worst = 0., top = *std::max_element(x.begin(), x.end());
-  for(std::size_t v = 0; v < x.size(); ++v) worst = (std::max)(worst, std::abs(y[v] / scale - x[v]) / top);
-  INFO("largest relative change under a similarity: " << worst);
-  CHECK(worst < 1e-8);
-  CHECK(d.embedding().t1(0) * scale * scale == Approx(dm.embedding().t1(0)).epsilon(1e-8));
+  const RS::Diffusion_distance<Surface_mesh> d(m);
+  const std::vector<double> x = diffusion_from(d, {17});
+  const double top = *std::max_element(x.begin(), x.end());
+  // Rigid motions with uniform scales far from 1 (the eigenpairs are
+  // computed on the normalised arrays, distances and times come back in
+  // the input's unit); 0.25 is a power of two: bit for bit.
+  for(const double scale : {1e-3, 3.7, 1e5, 0.25}) {
+    Surface_mesh moved = m;
+    if(scale == 0.25) {
+      for(auto v : vertices(moved)) {
+        const Point p = moved.point(v);
+        moved.point(v) = Point(scale * p.x(), scale * p.y(), scale * p.z());
+      }
+    } else {
+      RT::apply_similarity(moved, 99u, K::Vector_3(10., -4., 2.), scale);
+    }
+    const RS::Diffusion_distance<Surface_mesh> dm(moved);
+    const std::vector<double> y = diffusion_from(dm, {17});
+    double worst = 0.;
+    for(std::size_t v = 0; v < x.size(); ++v) worst = (std::max)(worst, std::abs(y[v] / scale - x[v]) / top);
+    INFO("scale " << scale << ": largest relative change under a similarity " << worst);
+    CHECK(worst < 1e-8);
+    CHECK(d.t1(0) * scale * scale == Approx(dm.t1(0)).epsilon(1e-8));
+    CHECK(d.t2(0) * scale * scale == Approx(dm.t2(0)).epsilon(1e-8));
+    if(scale == 0.25) {
+      for(std::size_t v = 0; v < x.size(); ++v) CHECK(y[v] == scale * x[v]);
+    }
+    // A radius in the input's unit.
+    const double r = 0.5 * top * scale;
+    const std::vector<double> yr = diffusion_from(dm, {17}, r);
+    for(std::size_t v = 0; v < x.size(); v += 13) CHECK(yr[v] == (y[v] < r ? y[v] : std::numeric_limits<double>::infinity()));
+  }
 
   // t1 is tied to lambda_100, so 100 more eigenpairs add only small terms.
   const RS::Diffusion_distance<Surface_mesh> d200(m, RS::parameters::number_of_eigenpairs(200));
@@ -368,7 +407,7 @@ TEST_CASE("Diffusion_distance: similarity invariance, and little change from k =
   for(std::size_t v = 0; v < x.size(); ++v) change = (std::max)(change, std::abs(z[v] - x[v]) / top);
   INFO("largest relative change from k = 100 to k = 200: " << change);
   CHECK(change < 1e-3);
-  CHECK(d200.embedding().t1(0) == Approx(d.embedding().t1(0)).epsilon(1e-9));
+  CHECK(d200.t1(0) == Approx(d.t1(0)).epsilon(1e-9));
 }
 
 TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orientation", "[spectral][curvature]")

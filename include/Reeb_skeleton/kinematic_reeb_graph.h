@@ -475,7 +475,7 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
     for(std::size_t v = 0; v < n; ++v)
       near_own[f][v] = diameter[component[v]] > 0. ? to_points[v] / diameter[component[v]] : 0.;
     timer.done("feature_points");
-    kmin[f] = Principal_curvatures<TriangleMesh>(*frame[f], mesh[f]->shared_arrays(), rings).minimum_values();
+    kmin[f] = Principal_curvatures<TriangleMesh>(*frame[f], mesh[f]->shared_arrays(), rings).normalised_minimum_values();
     timer.done("curvature");
     if(progress) progress("frames", 0.5 * double(f + 1) / double(nf));
   }

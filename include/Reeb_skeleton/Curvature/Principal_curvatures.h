@@ -67,9 +67,12 @@ public:
   template <class CurvatureMap>
   void maximum_curvatures(CurvatureMap k) const { this->write(k, max_); }
 
-  /// Index interface (by the default vertex index map).
+  /// Index interface (by the default vertex index map), in the input's unit.
   const std::vector<double>& minimum_values() const { return min_; }
   const std::vector<double>& maximum_values() const { return max_; }
+  /// `K_min` in the arrays' unit (`K_min / Mesh_arrays::scale`), finite and
+  /// normal at any input scale: what the package's own stages use.
+  const std::vector<double>& normalised_minimum_values() const { return min_normalised_; }
 
 private:
   void compute(int rings)
@@ -85,6 +88,7 @@ private:
     const index n = a.number_of_real_vertices;
     min_.assign(n, 0.);
     max_.assign(n, 0.);
+    min_normalised_.assign(n, 0.);
 
     std::vector<int> seen(n, -1);
     std::vector<index> ring;
@@ -115,12 +119,15 @@ private:
       // on a sphere.
       const double o = -double(sign[v]);
       m.comply_wrt_given_normal(K::Vector_3(o * g.normal[v][0], o * g.normal[v][1], o * g.normal[v][2]));
-      max_[v] = m.principal_curvatures(0);
-      min_[v] = m.principal_curvatures(1);
+      // The points are normalised (Mesh_arrays::scale): curvatures, 1/length,
+      // go back to the input's unit times the scale.
+      max_[v] = m.principal_curvatures(0) * a.scale;
+      min_normalised_[v] = m.principal_curvatures(1);
+      min_[v] = min_normalised_[v] * a.scale;
     }
   }
 
-  std::vector<double> min_, max_;
+  std::vector<double> min_, max_, min_normalised_;
 };
 
 } // namespace Reeb_skeleton

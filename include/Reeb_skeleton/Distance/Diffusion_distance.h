@@ -77,7 +77,12 @@ Diffusion_options diffusion_options(const NamedParameters& np)
 /// `number_of_eigenpairs` (default 100), `spectral_shift` (0.01),
 /// `laplacian_triangulation` (`Laplacian_triangulation::intrinsic_delaunay`),
 /// `diffusion_time_index` (K = 100) and `diffusion_time_range`
-/// (`std::pair<double, double>`, absolute times overriding t1 and t2).
+/// (`std::pair<double, double>`, absolute times overriding t1 and t2, in
+/// the input's squared length unit).
+///
+/// Units: the eigenpairs are computed on the normalised arrays
+/// (`Mesh_arrays::scale`), where the factorisation is well conditioned at
+/// any input scale; distances, radii and times are in the input's unit.
 ///
 /// Copies share the spectrum.
 template <class TriangleMesh>
@@ -131,14 +136,18 @@ public:
       std::sort(s.begin(), s.end());
       s.erase(std::unique(s.begin(), s.end()), s.end());
     }
-    const double r2 = radius * radius;
+    // The embedding is in the spectrum's normalised unit (Mesh_arrays::scale):
+    // the radius comes in from the input's unit, distances go back to it
+    // (exactly: the scale is a power of two).
+    const double scale = e.scale(), unit = 1. / scale;
+    const double r2 = (radius * scale) * (radius * scale);
     for(index c = 0; c < nc; ++c) {
       const std::vector<index>& s = by_component[c];
       if(s.empty()) continue;
       for(index v : e.vertices_of_component(c)) {
         double best = r2;
         for(index x : s) best = (std::min)(best, e.squared_distance(v, x, best));
-        if(best < r2) d[v] = std::sqrt(best);
+        if(best < r2) d[v] = std::sqrt(best) * unit;
       }
       for(index x : s) d[x] = 0.;
     }
@@ -149,7 +158,11 @@ public:
   /// the updated one; the distances stay those of the construction.
   const Laplace_beltrami_spectrum& spectrum() const { return *spectrum_; }
   const std::shared_ptr<const Laplace_beltrami_spectrum>& shared_spectrum() const { return spectrum_; }
+  /// In the spectrum's normalised unit (see `Diffusion_embedding`).
   const Diffusion_embedding& embedding() const { return *embedding_; }
+  /// The time range [t1, t2] of component `c`, in the input's squared length unit.
+  double t1(index c) const { return embedding_->t1(c) / embedding_->scale() / embedding_->scale(); }
+  double t2(index c) const { return embedding_->t2(c) / embedding_->scale() / embedding_->scale(); }
 
 private:
   void init(const Mesh_arrays& a, const Spectrum_options& so, const Diffusion_options& dof)

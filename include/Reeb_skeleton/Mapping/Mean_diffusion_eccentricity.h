@@ -48,13 +48,18 @@ std::vector<double> mean_eccentricity_on_indices(const Mesh_arrays& a, const std
   s.erase(std::unique(s.begin(), s.end()), s.end());
   std::vector<double> mu(n, 0.), d;
   if(closest) closest->assign(n, infinity());
+  // The areas are in the arrays' normalised unit (Mesh_arrays::scale), the
+  // distances in the input's: they meet in the normalised one, where their
+  // squares neither overflow nor underflow.
+  const double scale = a.scale;
   for(index p : s) {
     dist(std::vector<index>(1, p), d);
     const index c = component[p];
     const double w = g.mixed_area[p] / (area[c] * area[c]);
     for(index v = 0; v < n; ++v) {
       if(component[v] != c) continue;
-      mu[v] += w * d[v] * d[v];
+      const double x = d[v] * scale;
+      mu[v] += w * x * x;
       if(closest) (*closest)[v] = (std::min)((*closest)[v], d[v]);
     }
   }

@@ -67,7 +67,7 @@ public:
   {
     std::vector<double> kmin;
     if constexpr(std::is_void<CurvaturePolicy>::value)
-      kmin = Principal_curvatures<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).minimum_values();
+      kmin = Principal_curvatures<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_minimum_values();
     else
       kmin = internal::checked_curvature(mesh, *policy_);
     refine(mesh.arrays(), m.function, kmin, g);

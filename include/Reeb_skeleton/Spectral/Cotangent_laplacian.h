@@ -38,7 +38,9 @@ enum class Laplacian_triangulation {
 /// \ingroup PkgReebSkeletonSpectral
 /// Stiffness and mass matrices of one connected component, on its local
 /// vertex numbering: local vertex `i` is the mesh's vertex index `vertices[i]`
-/// (increasing).
+/// (increasing).  In the unit of the arrays' points (`Mesh_arrays::scale`
+/// times the input's for `make_mesh_arrays()`): the mass and area are
+/// squared lengths, the stiffness is scale-free.
 struct Cotangent_laplacian
 {
   std::vector<Index> vertices;            ///< local -> vertex index

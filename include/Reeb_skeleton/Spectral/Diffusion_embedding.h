@@ -48,8 +48,8 @@ inline double log_time_heat_weight(double lambda, double t1, double t2)
 struct Diffusion_options
 {
   std::size_t time_index = 100; ///< K (named parameter `diffusion_time_index`)
-  double t1 = 0.;               ///< if > 0, replaces 4 ln 10 / lambda_K (in squared length units of the input)
-  double t2 = 0.;               ///< if > 0, replaces 4 ln 10 / lambda_2
+  double t1 = 0.;               ///< if > 0, replaces 4 ln 10 / lambda_K (in the input's squared length unit)
+  double t2 = 0.;               ///< if > 0, replaces 4 ln 10 / lambda_2 (idem)
 };
 
 /// \ingroup PkgReebSkeletonSpectral
@@ -62,6 +62,11 @@ struct Diffusion_options
 /// is a length: it scales with the mesh (d_t^2 scales as 1/length^2, the
 /// weights w_i not at all).  The scale-free squared diffusion distance is
 /// `D^2 / A_c`.
+///
+/// Everything here is in the spectrum's unit (`Laplace_beltrami_spectrum::scale()`
+/// times the input's): coordinates and distances are lengths times `scale()`,
+/// times `t1()`, `t2()` are squared lengths times `scale()^2`.  The options'
+/// times, in the input's unit, are converted on the way in.
 class Diffusion_embedding
 {
 public:
@@ -77,6 +82,9 @@ public:
     const std::vector<Component_spectrum>& cs = spectrum.components();
     component_ = spectrum.component();
     number_of_vertices_ = spectrum.number_of_vertices();
+    scale_ = spectrum.scale();
+    // Given times are in the input's unit; the eigenvalues in the spectrum's.
+    const double given_t1 = options.t1 * scale_ * scale_, given_t2 = options.t2 * scale_ * scale_;
     const std::size_t n = component_.size();
     local_.assign(n, 0);
     components_.resize(cs.size());
@@ -97,8 +105,8 @@ public:
       if(p == k) continue;
       const double c10 = 4. * std::log(10.);
       const Eigen::Index K = (std::max)(p + 1, (std::min)(Eigen::Index(options.time_index), k));
-      out.t1 = options.t1 > 0. ? options.t1 : c10 / lambda[K - 1];
-      out.t2 = options.t2 > 0. ? options.t2 : c10 / lambda[p];
+      out.t1 = options.t1 > 0. ? given_t1 : c10 / lambda[K - 1];
+      out.t2 = options.t2 > 0. ? given_t2 : c10 / lambda[p];
       if(!(out.t1 <= out.t2)) out.t1 = out.t2;
       // lambda_1 = 0 is the constant eigenvector: it adds nothing to a
       // difference.  Eigenvalues are increasing, so are the weights decreasing.
@@ -133,6 +141,8 @@ public:
   /// The vertices of component `c`, increasing.
   const std::vector<index>& vertices_of_component(index c) const { return components_[c].vertices; }
   index component(index v) const { return component_[v]; }
+  /// The spectrum's `scale()` (the unit of everything here).
+  double scale() const { return scale_; }
   double area_of_component(index c) const { return components_[c].area; }
   double t1(index c) const { return components_[c].t1; }
   double t2(index c) const { return components_[c].t2; }
@@ -170,6 +180,7 @@ private:
 
   std::vector<index> component_, local_;
   index number_of_vertices_ = 0;
+  double scale_ = 1.;
   std::vector<Component> components_;
   std::vector<double> coordinates_;
 };

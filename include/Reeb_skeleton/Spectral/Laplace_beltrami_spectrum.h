@@ -42,7 +42,11 @@ struct Spectrum_options
 
 /// \ingroup PkgReebSkeletonSpectral
 /// Eigenpairs of one connected component, on its local numbering
-/// (local vertex `i` is the vertex index `vertices[i]`).
+/// (local vertex `i` is the vertex index `vertices[i]`), in the unit of the
+/// arrays they were computed from (`Mesh_arrays::scale` times the input's,
+/// where the factorisation is well conditioned at any input scale): in the
+/// input's unit, an eigenvalue is `value * scale^2`, a mass or the area
+/// `/ scale^2`, an eigenvector `* scale` (`Laplace_beltrami_spectrum::scale()`).
 struct Component_spectrum
 {
   std::vector<Index> vertices;        ///< local -> vertex index, increasing
@@ -106,6 +110,7 @@ public:
     std::vector<Cotangent_laplacian> L =
       cotangent_laplacians(a, component_, number_of_components_, options_.triangulation);
     components_.resize(L.size());
+    scale_ = a.scale;
     flips_ = L.empty() ? 0 : L.front().flips;
     for(std::size_t c = 0; c < L.size(); ++c) {
       Component_spectrum& s = components_[c];
@@ -119,6 +124,9 @@ public:
   }
 
   const std::vector<Component_spectrum>& components() const { return components_; }
+  /// `Mesh_arrays::scale` of the last update: the components' eigenpairs are
+  /// in that unit (see `Component_spectrum`).
+  double scale() const { return scale_; }
   /// Number of (real) vertices of the mesh.
   index number_of_vertices() const { return number_of_vertices_; }
   /// Component of each vertex (real vertices first, as in `Mesh_arrays`).
@@ -161,6 +169,7 @@ private:
   index number_of_vertices_;
   std::vector<Shift_invert_eigensolver> solvers_;
   std::vector<Component_spectrum> components_;
+  double scale_ = 1.;
   std::size_t flips_ = 0, updates_ = 0;
 };
 
