@@ -135,3 +135,57 @@ TEST_CASE("cli: methods and policies by name", "[cli]")
   CHECK(run("'" + torus + "' --method mortara --radii 0,0.1").code == 2);
   CHECK(run("'" + torus + "' --method mortara --threshold inf").code == 2);
 }
+
+TEST_CASE("cli: the kinematic method on a sequence, the diffusion distance, --function", "[cli][kinematic]")
+{
+  const std::string d = temp_dir();
+  // Two identical frames: two identical frame objects, labels kept everywhere.
+  const std::string args = "'" + torus + "' '" + torus + "' --method kinematic --eigenpairs 40 --progress --segmentation " +
+                           d + "/k.seg --function " + d + "/k.txt --json ";
+  const Run k = run(args + d + "/k.json");
+  INFO(k.err);
+  REQUIRE(k.code == 0);
+  CHECK(k.out.find("method kinematic: features crossed, distance diffusion, graph intervals") != std::string::npos);
+  CHECK(k.out.find("1 cycle(s)") != std::string::npos);
+  CHECK(k.err.find("eigenpairs") != std::string::npos); // --progress reports the eigen solve
+  CHECK(k.err.find("frames") != std::string::npos);     // and the frames
+  const nlohmann::json j = nlohmann::json::parse(slurp(d + "/k.json"));
+  CHECK(j["parameters"]["eigenpairs"] == 40);
+  CHECK(j["cycles"]["count"] == 1);
+  REQUIRE(j["frames"].size() == 2);
+  for(const auto& f : j["frames"]) {
+    CHECK(f["file"] == torus);
+    CHECK(f["cycles"]["count"] == 1);
+    CHECK(f["vertex_parts"] == j["vertex_parts"]);
+    CHECK(f["feature_points"] == j["feature_points"]);
+  }
+  CHECK(j["frames"][0]["nodes"] == j["frames"][1]["nodes"]);
+  CHECK(count_lines(slurp(d + "/k.seg")) == 4608);  // sequence-wide label per face
+  CHECK(count_lines(slurp(d + "/k.txt")) == 2304);  // mean mu per vertex
+  // Two runs give the same JSON, apart from timings.
+  const Run again = run(args + d + "/k2.json");
+  REQUIRE(again.code == 0);
+  CHECK(without_timings(slurp(d + "/k.json")) == without_timings(slurp(d + "/k2.json")));
+
+  // A frame of another connectivity is bad input naming the frame.
+  const Run mixed = run("'" + torus + "' '" + cat + "' --method kinematic --eigenpairs 20 --quiet");
+  CHECK(mixed.code == 1);
+  CHECK(mixed.err.find("frame 1") != std::string::npos);
+  CHECK(count_lines(mixed.err) == 1);
+  // Sequences are for the kinematic method; its chain is fixed.
+  CHECK(run("'" + torus + "' '" + torus + "' --quiet").code == 2);
+  CHECK(run("'" + torus + "' --method kinematic --distance dijkstra").code == 2);
+  CHECK(run("'" + torus + "' --method kinematic --eigenpairs 1").code == 2);
+  CHECK(run("'" + torus + "' --json '" + torus + "' --method kinematic").code == 2);
+
+  // The diffusion distance and the interval graph in Tierny's method; --function for it too.
+  const Run t = run("'" + torus + "' --distance diffusion --eigenpairs 40 --graph intervals --no-refine --function " +
+                    d + "/t.txt");
+  INFO(t.err);
+  CHECK(t.code == 0);
+  CHECK(t.out.find("distance diffusion, graph intervals") != std::string::npos);
+  CHECK(t.out.find("1 cycle(s)") != std::string::npos);
+  CHECK(count_lines(slurp(d + "/t.txt")) == 2304);
+  const Run e = run("'" + torus + "' --eigenpairs 40 --quiet");
+  CHECK(e.err.find("--eigenpairs is ignored") != std::string::npos);
+}

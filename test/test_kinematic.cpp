@@ -12,6 +12,7 @@
 
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
+#include "shared_data.h"
 
 #include <Reeb_skeleton/Distance/Diffusion_distance.h>
 #include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
@@ -49,11 +50,7 @@ typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
 
-bool shared_data_present()
-{
-  return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good();
-}
-std::string shared(const std::string& relative) { return std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative; }
+std::string shared(const std::string& relative) { return RT::shared_file(relative); }
 
 std::vector<double> ranks(const std::vector<double>& x)
 {
@@ -158,10 +155,11 @@ TEST_CASE("Kinematic Reeb graph: cycles = genus with the interval graph", "[kine
   // Without the boundary refinement too (the refinement never changes the graph).
   CHECK(cycles(RS::kinematic_reeb_graph(RT::soup_to_mesh<Mesh>(RT::genus_surface(2, 5)),
                                         RS::parameters::refine_boundaries(false))) == 2);
-  if(!shared_data_present()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): real meshes skipped");
-    return;
-  }
+}
+
+TEST_CASE("Kinematic Reeb graph: cycles = genus on the shared topology meshes", "[kinematic][topology][shared]")
+{
+  REQUIRE_SHARED_DATA();
   // botijo (41k vertices, genus 5) is left to the benchmark: 20 s of eigen solve.
   const std::vector<std::pair<std::string, std::size_t> > meshes = {
     {"topology/torus.off", 1},        {"topology/double_torus.off", 2}, {"topology/eight.off", 2},
@@ -204,10 +202,50 @@ TEST_CASE("Kinematic Reeb graph: mu is invariant under similarities and follows 
   CHECK(worst <= 1e-8 * top);
   CHECK(num_vertices(rp.skeleton) == num_vertices(r.skeleton));
 
-  // Polyhedron_3 gives the same answer, bit for bit.
+  // Polyhedron_3 gives the same answer, bit for bit; so does a second run.
   const RS::Skeleton_result<Polyhedron> rh = RS::kinematic_reeb_graph(RT::soup_to_mesh<Polyhedron>(soup));
   CHECK(rh.function == r.function);
   CHECK(rh.vertex_node == r.vertex_node);
+  const RS::Skeleton_result<Mesh> again = RS::kinematic_reeb_graph(m);
+  CHECK(again.function == r.function);
+  CHECK(again.vertex_node == r.vertex_node);
+  CHECK(again.feature_points == r.feature_points);
+}
+
+TEST_CASE("Kinematic Reeb graph: the same answer at any scale a double holds", "[kinematic][invariance][scale]")
+{
+  // The eigenpairs are computed on the normalised arrays (Mesh_arrays::scale):
+  // a power-of-two scale gives bit for bit the same mu and segmentation, any
+  // other the same up to rounding, far beyond where squared lengths overflow.
+  const RT::Soup soup = asymmetric_star();
+  const RS::Skeleton_result<Mesh> r = RS::kinematic_reeb_graph(RT::soup_to_mesh<Mesh>(soup));
+  const double top = *std::max_element(r.function.begin(), r.function.end());
+  for(const double s : {std::ldexp(1., -530), 1e-3, 1e5, 1e300}) {
+    INFO("scale " << s);
+    RT::Soup c = soup;
+    for(Point& p : c.points) p = Point(s * p.x(), s * p.y(), s * p.z());
+    const Mesh m = RT::soup_to_mesh<Mesh>(c);
+    const RS::Skeleton_result<Mesh> rs = RS::kinematic_reeb_graph(m);
+    double worst = 0.;
+    for(std::size_t v = 0; v < r.function.size(); ++v) worst = (std::max)(worst, std::abs(rs.function[v] - r.function[v]));
+    INFO("largest change of mu, relative to its maximum: " << worst / top);
+    CHECK(worst <= 1e-8 * top);
+    CHECK(rs.feature_points == r.feature_points);
+    CHECK(num_vertices(rs.skeleton) == num_vertices(r.skeleton));
+    if(std::ldexp(1., std::ilogb(s)) == s) {
+      CHECK(rs.function == r.function);
+      CHECK(rs.vertex_node == r.vertex_node);
+      CHECK(rs.skeleton[0].point.x() == s * r.skeleton[0].point.x());
+    }
+    // The distance itself, in the input's unit.
+    const RS::Diffusion_distance<Mesh> d(m, RS::parameters::number_of_eigenpairs(30));
+    std::vector<double> x;
+    d(std::vector<RS::Index>(1, 0), x);
+    const double far = *std::max_element(x.begin(), x.end());
+    CHECK(std::isfinite(far));
+    CHECK(far > 0.1 * s);
+    CHECK(far < 100. * s);
+  }
 }
 
 TEST_CASE("Kinematic sequences: identical frames, labels, connectivity checks", "[kinematic][sequence]")
@@ -261,10 +299,7 @@ TEST_CASE("Kinematic sequences: identical frames, labels, connectivity checks", 
 TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat and horse sequences",
           "[kinematic][sequence][shared]")
 {
-  if(!shared_data_present()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   // Cat: the reference pose and nine poses.
   std::vector<Mesh> cat(10);
   RS::IO::read_mesh(shared("sequences/cat_poses/cat_ref.off"), cat[0]);
@@ -323,10 +358,7 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
 TEST_CASE("Kinematic Reeb graph: noise, a hole, a missing limb; and k = 100 against k = 200",
           "[kinematic][robustness][shared]")
 {
-  if(!shared_data_present()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   const RT::Soup cat = RT::read_off(shared("sequences/cat_poses/cat_ref.off"));
   const Mesh m = RT::soup_to_mesh<Mesh>(cat);
   const RS::Skeleton_result<Mesh> r = RS::kinematic_reeb_graph(m);

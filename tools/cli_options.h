@@ -37,7 +37,8 @@ struct Usage_error : std::runtime_error
 
 struct Options
 {
-  std::string mesh;
+  std::string mesh;                // the first of `meshes`
+  std::vector<std::string> meshes; // --method kinematic: the frames of a sequence
   std::string method = "tierny";
   // Policies; empty: the method's default (tierny: crossed, dijkstra,
   // contours, refined; mortara: tailor, ring, rings, not refined).
@@ -52,6 +53,8 @@ struct Options
   bool has_threshold = false;
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
+  std::size_t eigenpairs = 100; // --distance diffusion and --method kinematic: Laplace-Beltrami eigenpairs
+  std::string function;         // --function: the mapping function, one value per vertex
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
   int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
@@ -67,7 +70,7 @@ struct Options
     std::vector<std::pair<std::string, std::string> > r;
     for(const auto& o : {std::make_pair("--json", &json), std::make_pair("--segmentation", &segmentation),
                          std::make_pair("--ply", &ply), std::make_pair("--polylines", &polylines),
-                         std::make_pair("--concavity", &concavity)})
+                         std::make_pair("--concavity", &concavity), std::make_pair("--function", &function)})
       if(!o.second->empty()) r.emplace_back(o.first, *o.second);
     return r;
   }
@@ -171,23 +174,30 @@ inline CLI::Validator output_file()
 
 inline void add_options(CLI::App& app, Options& o)
 {
-  app.add_option("MESH", o.mesh, "triangle mesh: OFF, OBJ, PLY or STL")->required();
+  app.add_option("MESH", o.meshes,
+                 "triangle mesh: OFF, OBJ, PLY or STL (--method kinematic: the frames of a sequence, one or more)")
+    ->required();
 
   const std::string method = "Method";
   app.add_option("--method", o.method,
                  "tierny: enhanced topological skeleton (crossed, dijkstra, contours, refined) | "
                  "mortara: affine-invariant skeleton (tailor, ring, rings, not refined) | "
-                 "lai: feature classification (ridges, valleys, prongs; --fs-weight, --radii, --remesh)")
-    ->check(one_of({"tierny", "mortara", "lai"}))->group(method);
+                 "lai: feature classification (ridges, valleys, prongs; --fs-weight, --radii, --remesh) | "
+                 "kinematic: kinematic Reeb graph of one mesh or a sequence (crossed, diffusion, intervals, "
+                 "boundaries at concavities)")
+    ->check(one_of({"tierny", "mortara", "lai", "kinematic"}))->group(method);
   app.add_option("--features", o.features, "crossed (crossed extrema) | tailor (high-curvature regions)")
     ->check(one_of({"crossed", "tailor"}))->group(method);
-  app.add_option("--distance", o.distance, "dijkstra | heat | exact | ring | fs (feature-sensitive, see --fs-weight)")
-    ->check(one_of({"dijkstra", "heat", "exact", "ring", "fs"}))->group(method);
+  app.add_option("--distance", o.distance,
+                 "dijkstra | heat | exact | ring | fs (feature-sensitive, see --fs-weight) | diffusion (see --eigenpairs)")
+    ->check(one_of({"dijkstra", "heat", "exact", "ring", "fs", "diffusion"}))->group(method);
+  app.add_option("--eigenpairs", o.eigenpairs, "diffusion distance and kinematic: Laplace-Beltrami eigenpairs (100)")
+    ->check(integer_in(2, 100000))->group(method);
   app.add_option("--fs-weight", o.fs_weight, "fs distance and lai: w, the weight of the normals for the model's unit length (0.05)")
     ->check(real_in(0., 10., false, false))->group(method);
   app.add_option("--remesh", o.remesh, "lai: write the fs-isotropic remeshing (OFF) to FILE")->group(method);
-  app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion)")
-    ->check(one_of({"contours", "rings"}))->group(method);
+  app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion) | intervals (interval Reeb graph)")
+    ->check(one_of({"contours", "rings", "intervals"}))->group(method);
   app.add_option("--epsilon", o.epsilon, "crossed extrema: neighbourhood, fraction of the diameter (0.05)")
     ->check(real_in(0., 1., true, true))->group(method);
   app.add_option_function<std::string>(
@@ -234,6 +244,8 @@ inline void add_options(CLI::App& app, Options& o)
     ->check(output_file())->group(outputs);
   app.add_option("--concavity", o.concavity, "concavity curves of every node: CSV, or SVG if FILE ends in .svg")
     ->check(output_file())->group(outputs);
+  app.add_option("--function", o.function, "the mapping function: one value per vertex per line")
+    ->check(output_file())->group(outputs);
   app.add_flag_callback("--progress", [&o] { o.progress = 1; }, "progress on stderr")->group(outputs);
   app.add_flag_callback("--no-progress", [&o] { o.progress = 0; },
                         "no progress (default: progress on meshes above 100k vertices when stderr is a terminal)")
@@ -272,6 +284,16 @@ inline Options parse_options(int argc, const char* const* argv)
   if(o.was_given("--refine") && o.was_given("--no-refine")) throw Usage_error("--refine and --no-refine exclude each other");
   if(o.was_given("--progress") && o.was_given("--no-progress"))
     throw Usage_error("--progress and --no-progress exclude each other");
+  // Several meshes are the frames of a sequence (kinematic_run.h).
+  o.mesh = o.meshes.front();
+  if(o.meshes.size() > 1 && o.method != "kinematic")
+    throw Usage_error(std::to_string(o.meshes.size()) + " meshes given: only --method kinematic takes a sequence");
+  if(o.meshes.size() > 1 && o.repair) throw Usage_error("--repair works on a single mesh, not on a sequence");
+  if(o.method == "kinematic" && ((!o.features.empty() && o.features != "crossed") ||
+                                 (!o.distance.empty() && o.distance != "diffusion") ||
+                                 (!o.graph.empty() && o.graph != "intervals")))
+    throw Usage_error("--method kinematic runs crossed extrema, the diffusion distance and the interval graph on "
+                      "every frame; compose other policies with --method tierny or mortara");
   return o;
 }
 

@@ -10,6 +10,7 @@
 #ifndef REEB_SKELETON_TOOLS_COMPOSITION_H
 #define REEB_SKELETON_TOOLS_COMPOSITION_H
 
+#include <Reeb_skeleton/Distance/Diffusion_distance.h>
 #include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
 #include <Reeb_skeleton/Distance/Exact_geodesic_distance.h>
 #include <Reeb_skeleton/Distance/Feature_sensitive_distance.h>
@@ -18,6 +19,7 @@
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 #include <Reeb_skeleton/Refinement/refinement_policies.h>
+#include <Reeb_skeleton/Sweep/Interval_graph.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -58,10 +60,14 @@ private:
 };
 
 /// The distance policy named `name` (dijkstra, heat, exact, ring, fs) on
-/// `tm`; `fs_weight` is the w of the feature-sensitive distance.
+/// `tm`; `fs_weight` is the w of the feature-sensitive distance, `eigenpairs`
+/// the k of the diffusion distance.
 template <class TriangleMesh>
-Any_distance make_distance(const std::string& name, const TriangleMesh& tm, double fs_weight = 0.05)
+Any_distance make_distance(const std::string& name, const TriangleMesh& tm, double fs_weight = 0.05,
+                           std::size_t eigenpairs = 100)
 {
+  if(name == "diffusion")
+    return Any_distance(RS::Diffusion_distance<TriangleMesh>(tm, RS::parameters::number_of_eigenpairs(eigenpairs)));
   if(name == "fs")
     return Any_distance(RS::Feature_sensitive_distance<TriangleMesh>(tm, RS::parameters::fs_weight(fs_weight)));
   if(name == "dijkstra") return Any_distance(RS::Edge_dijkstra_distance<TriangleMesh>(tm));
@@ -76,7 +82,7 @@ Any_distance make_distance(const std::string& name, const TriangleMesh& tm, doub
 struct Composition
 {
   std::string method = "tierny";    ///< tierny | mortara
-  std::string features, distance, graph; ///< crossed|tailor, dijkstra|heat|exact|ring|fs, contours|rings
+  std::string features, distance, graph; ///< crossed|tailor, dijkstra|heat|exact|ring|fs|diffusion, contours|rings|intervals
   double fs_weight = 0.05;          ///< w of the fs distance
   int refine = -1;                  ///< -1: the method's default
   double epsilon = 0.05;            ///< crossed extrema
@@ -85,8 +91,14 @@ struct Composition
   std::size_t cutoff = 10;
 
   std::string default_features() const { return method == "mortara" ? "tailor" : "crossed"; }
-  std::string default_distance() const { return method == "mortara" ? "ring" : "dijkstra"; }
-  std::string default_graph() const { return method == "mortara" ? "rings" : "contours"; }
+  std::string default_distance() const
+  {
+    return method == "mortara" ? "ring" : method == "kinematic" ? "diffusion" : "dijkstra";
+  }
+  std::string default_graph() const
+  {
+    return method == "mortara" ? "rings" : method == "kinematic" ? "intervals" : "contours";
+  }
   bool default_refine() const { return method != "mortara"; }
 
   /// The policies in effect.
@@ -119,6 +131,7 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
     auto with_graph = [&](auto&& k) {
       if(r.graph == "rings") return k(RS::Ring_expansion_graph());
       if(r.graph == "contours") return k(RS::Contour_graph());
+      if(r.graph == "intervals") return k(RS::Interval_graph());
       throw std::invalid_argument("unknown graph builder '" + r.graph + "'");
     };
     return with_graph([&](const auto& graph) {

@@ -44,8 +44,8 @@ inline void check_output_paths(const Options& o)
   for(std::size_t i = 0; i < outputs.size(); ++i) {
     const std::string& option = outputs[i].first;
     const std::string& path = outputs[i].second;
-    if(same_file(path, o.mesh))
-      throw Usage_error(option + " '" + path + "' names the input mesh");
+    for(const std::string& mesh : o.meshes.empty() ? std::vector<std::string>(1, o.mesh) : o.meshes)
+      if(same_file(path, mesh)) throw Usage_error(option + " '" + path + "' names the input mesh '" + mesh + "'");
     for(std::size_t j = 0; j < i; ++j)
       if(same_file(path, outputs[j].second))
         throw Usage_error(option + " and " + outputs[j].first + " name the same file '" + path + "'");

@@ -12,9 +12,11 @@
 #include "composition.h"
 #include "feature_classification_run.h"
 #include "input_numbering.h"
+#include "kinematic_run.h"
 #include "mesh_summary.h"
 #include "output_paths.h"
 #include "write_result_json.h"
+#include "write_function.h"
 
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/IO/write_concavity_curves.h>
@@ -134,7 +136,12 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
   }
   if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
-  if(!c.refine) {
+  if(c.distance != "diffusion") note("--eigenpairs", "distance " + c.distance + " does not use them (diffusion does)");
+  if(c.method == "kinematic") {
+    note("--cutoff", "kinematic refines its boundaries at concavities, not at constrictions");
+    note("--concavity", "kinematic refines its boundaries at concavities, not at constrictions");
+  }
+  if(!c.refine && c.method != "kinematic") {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
   }
@@ -168,16 +175,24 @@ int run(const Options& o)
     !o.quiet && (o.progress == 1 || (o.progress == -1 && isatty(2) && summary.vertices > 100000));
   if(o.method == "lai") return run_feature_classification(o, mesh, summary, input, timings);
   const Composition c = composition_of(o);
-  const auto distance_start = std::chrono::steady_clock::now();
-  const Any_distance distance = make_distance(c.distance, mesh, c.fs_weight);
-  timings.emplace_back("distance_setup", seconds_since(distance_start));
-  const auto np = RS::parameters::progress(show_progress ? progress_printer() : RS::Progress_callback());
-  const RS::Skeleton_result<Mesh> r = run_composition(mesh, c, distance, np);
-  timings.insert(timings.end(), r.timings.begin(), r.timings.end());
+  const RS::Progress_callback progress = show_progress ? progress_printer() : RS::Progress_callback();
+  Json frames; // --method kinematic: one object per frame (kinematic_run.h)
+  auto compute = [&]() {
+    if(o.method == "kinematic")
+      return run_kinematic(o, c, mesh, input, progress, timings, frames, [](const std::string& w) { print_error("warning: " + w); });
+    const auto distance_start = std::chrono::steady_clock::now();
+    const Any_distance distance = make_distance(c.distance, mesh, c.fs_weight, o.eigenpairs);
+    timings.emplace_back("distance_setup", seconds_since(distance_start));
+    RS::Skeleton_result<Mesh> r = run_composition(mesh, c, distance, RS::parameters::progress(progress));
+    timings.insert(timings.end(), r.timings.begin(), r.timings.end());
+    return r;
+  };
+  const RS::Skeleton_result<Mesh> r = compute();
 
   const auto write_start = std::chrono::steady_clock::now();
   // Outputs in the input's numbering (see input_numbering.h).
   if(!o.segmentation.empty()) RS::IO::write_segmentation(o.segmentation, input.input_face_parts(r.face_node, r.vertex_node));
+  if(!o.function.empty()) write_function(o.function, input, r.function);
   if(!o.ply.empty()) {
     if(o.repair) {
       std::vector<std::size_t> highlighted;
@@ -198,7 +213,8 @@ int run(const Options& o)
   }
   timings.emplace_back("write", seconds_since(write_start));
   if(!o.json.empty()) {
-    const Json doc = result_json<Mesh>(summary, c, o, r, input, timings);
+    Json doc = result_json<Mesh>(summary, c, o, r, input, timings);
+    if(!frames.is_null()) doc["frames"] = frames;
     RS::IO::internal::write_file(o.json, [&](std::ostream& os) { write_json_document(os, doc); });
   }
 
@@ -211,14 +227,15 @@ int run(const Options& o)
               << "  method " << c.method << ": features " << c.features << ", distance " << c.distance << ", graph "
               << c.graph;
     if(c.features == "crossed") std::cout << ", epsilon " << o.epsilon;
-    if(c.refine) std::cout << ", cutoff " << o.cutoff;
+    if(c.refine && c.method != "kinematic") std::cout << ", cutoff " << o.cutoff;
+    if(c.method == "kinematic") std::cout << ", " << o.meshes.size() << " frame(s), eigenpairs " << o.eigenpairs;
     std::cout << "\n  feature points: " << r.feature_points.size() << "\n"
-              << "  " << (c.graph == "rings" ? "ring expansion graph: " : "dual Reeb graph: ") << r.reeb_graph_nodes
+              << "  " << (c.graph == "rings" ? "ring expansion graph: " : c.graph == "intervals" ? "interval graph: " : "dual Reeb graph: ") << r.reeb_graph_nodes
               << " nodes\n"
               << "  " << (c.refine ? "refined skeleton: " : "skeleton: ") << num_vertices(sk) << " nodes, "
               << num_edges(sk) << " arcs, " << RS::number_of_independent_cycles(sk) << " cycle(s), "
               << RS::leaves(sk).size() << " leaves\n";
-    if(c.refine) std::cout << "  constrictions: " << r.constrictions.size() << "\n";
+    if(c.refine && c.method != "kinematic") std::cout << "  constrictions: " << r.constrictions.size() << "\n";
     std::cout << "  time:";
     double total = 0.;
     for(const auto& t : timings) {

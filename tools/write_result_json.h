@@ -99,6 +99,7 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"features", c.features},
     {"distance", c.distance},
     {"fs_weight", c.fs_weight},
+    {"eigenpairs", o.eigenpairs},
     {"graph", c.graph},
     {"epsilon", o.epsilon},
     {"radii", radii},
