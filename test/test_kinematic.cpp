@@ -333,11 +333,17 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
   }
   std::sort(agreement.begin(), agreement.end());
   INFO("labels kept over the cat poses: min " << agreement.front() << ", max " << agreement.back());
+  // The measured figures, for doc/kinematic_reeb_graph.md.
+  WARN("cat poses: labels kept min " << agreement.front() << " median " << agreement[agreement.size() / 2]
+                                     << " max " << agreement.back() << "; " << s.frame_feature_points[0].size()
+                                     << " reference feature points, " << s.sequence.feature_points.size()
+                                     << " kinematic ones, " << num_vertices(s.sequence.skeleton) << " regions");
   CHECK(agreement[agreement.size() / 2] >= 0.87);
   std::vector<double> sorted = rho;
   std::sort(sorted.begin(), sorted.end());
   const double median = 0.5 * (sorted[(sorted.size() - 1) / 2] + sorted[sorted.size() / 2]);
   INFO("Spearman of mu against the reference pose: min " << sorted.front() << ", median " << median);
+  WARN("cat poses: Spearman of mu against the reference pose: min " << sorted.front() << ", median " << median);
   CHECK(sorted.front() >= 0.9);
   CHECK(median >= 0.95);
 
@@ -346,6 +352,9 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
   const char* names[] = {"0001", "0007", "0013", "0019", "0025", "0031", "0037", "0043"};
   for(int i = 0; i < 8; ++i) RS::IO::read_mesh(shared(std::string("sequences/horse_gallop/horse_gallop_") + names[i] + ".off"), horse[i]);
   const RS::Kinematic_sequence_result<Mesh> h = RS::kinematic_reeb_graph_sequence(horse);
+  double horse_min = 1.;
+  for(std::size_t f = 0; f < horse.size(); ++f) horse_min = (std::min)(horse_min, h.label_agreement(f));
+  WARN("horse gallop: labels kept min " << horse_min << ", " << num_vertices(h.sequence.skeleton) << " regions");
   for(std::size_t f = 0; f < horse.size(); ++f) {
     INFO("horse frame " << names[f] << ": labels kept " << h.label_agreement(f));
     CHECK(h.label_agreement(f) >= 0.9);
@@ -371,6 +380,8 @@ TEST_CASE("Kinematic Reeb graph: noise, a hole, a missing limb; and k = 100 agai
     std::vector<double> a, b;
     for(std::size_t i = 0; i < kept.size(); ++i) a.push_back(r.function[kept[i]]), b.push_back(rc.function[i]);
     const double rho = spearman(a, b);
+    WARN(what << ": Spearman(mu) " << rho << ", " << rc.feature_points.size() << " feature points ("
+              << r.feature_points.size() << " before)");
     INFO(what << ": Spearman(mu) on the remaining vertices " << rho << ", " << rc.feature_points.size()
               << " feature points (" << r.feature_points.size() << " before), " << num_vertices(rc.skeleton)
               << " regions (" << num_vertices(r.skeleton) << "), mesh components " << RS::number_of_components(mc));
@@ -422,7 +433,7 @@ TEST_CASE("Kinematic Reeb graph: noise, a hole, a missing limb; and k = 100 agai
   }
   // k = 200 against k = 100: the feature-point count changes by at most 25 %.
   const RS::Skeleton_result<Mesh> r200 = RS::kinematic_reeb_graph(m, RS::parameters::number_of_eigenpairs(200));
-  INFO("feature points: k = 100: " << r.feature_points.size() << ", k = 200: " << r200.feature_points.size());
+  WARN("feature points: k = 100: " << r.feature_points.size() << ", k = 200: " << r200.feature_points.size());
   CHECK(4 * std::max(r.feature_points.size(), r200.feature_points.size()) <=
         5 * std::min(r.feature_points.size(), r200.feature_points.size()));
 }

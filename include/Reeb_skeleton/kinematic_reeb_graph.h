@@ -511,6 +511,7 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
     graphs[f] = builder.build(mesh[f]->arrays(), mu[f], nullptr, &levels);
     out.frames[f].reeb_graph_nodes = graphs[f].nodes.size();
     timer.done("sweep");
+    if(progress) progress("frames", 0.5 + 0.5 * double(f + 1) / double(nf));
   }
 
   // The boundary refinement, consistent over the sequence: the sequence-wide
