@@ -264,7 +264,7 @@ TEST_CASE("corpus: options are checked before the mesh is read", "[corpus][optio
   refused("--epsilon=2", "--epsilon: expects a number in (0, 1), got '2'");
   refused("--radii 0.1,0", "--radii: expects comma-separated numbers in (0, 1]");
   refused("--threshold 4", "--threshold: expects a number in [0, 3.14159]");
-  refused("--method nope", "--method: expects tierny|mortara, got 'nope'");
+  refused("--method nope", "--method: expects "); // the list grows with the methods
   refused("--json ''", "--json: expects a file name, got ''");
   refused("--json= --quiet", "--json");
   refused("--frobnicate", "--frobnicate");

@@ -92,7 +92,7 @@ public:
                   double radius = internal::infinity()) const
   {
     std::lock_guard<std::mutex> lock(data_->mutex);
-    data_->marcher.run(sources, radius);
+    data_->marcher.run(sources, radius * data_->arrays->scale); // to the arrays' unit
     d.assign(data_->triangles.number_of_vertices, internal::infinity());
     // The marcher runs in the arrays' normalised unit (exact power of two).
     const double to_input = 1. / data_->arrays->scale;
