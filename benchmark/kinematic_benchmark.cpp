@@ -22,11 +22,15 @@
 //
 // Prints JSON lines:
 //   {"bench":"kinematic_solve","model":...,"solver":"ours|bare_ldlt|sparselu","seconds":...,"restarts":...}
-//   {"bench":"kinematic_frame","model":...,"frame":...,"seconds":...,"eigenpairs":...}
+//   {"bench":"kinematic_frame","model":...,"frame":...,"eigenpairs":...,"analyses_so_far":...}
 //   {"bench":"kinematic","model":...,"vertices":...,"frames":...,"regions":...,"time_per_frame":...,
-//    "whole_sequence":..., "pipeline_over_bare_ldlt":..., "ours_over_sparselu":...,
+//    "whole_sequence":...,"whole_sequence_wall":..., "pipeline_over_bare_ldlt":..., "ours_over_sparselu":...,
 //    "later_over_first_eigenpairs":..., "paper_time_per_frame":...}
 // then the table.  Every solve time is the best of two runs; single-threaded.
+// Times are the process's CPU seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`):
+// on a machine shared with other jobs, wall-clock ratios between stages
+// measured a minute apart mean little; the whole sequence's wall time is
+// printed too ("whole_sequence_wall").
 
 #include "benchmark_support.h"
 
@@ -43,10 +47,13 @@
 #include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <memory>
 #include <vector>
 
 namespace {
@@ -59,6 +66,13 @@ typedef Eigen::SparseMatrix<double> Sparse;
 
 const std::size_t k = 100;
 const double tolerance = 1e-10;
+
+double cpu_seconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 // Spectra operator (S - sigma M)^-1 with a fresh SimplicialLDLT: what a user
 // of Spectra writes without the package.
@@ -85,13 +99,13 @@ struct Bare_ldlt_op
 template <class Op, class BOp>
 std::pair<double, std::size_t> spectra_solve(Op& op, BOp& bop, double sigma, Eigen::Index n)
 {
-  const auto t = std::chrono::steady_clock::now();
+  const double t = cpu_seconds();
   Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> eigs(op, bop, Eigen::Index(k),
                                                                                Eigen::Index(2 * k + 1), sigma);
   const Eigen::VectorXd start = RS::internal::lanczos_start_vector(n);
   eigs.init(start.data());
   eigs.compute(Spectra::SortRule::LargestMagn, 1000, tolerance, Spectra::SortRule::SmallestAlge);
-  return {B::seconds_since(t), std::size_t(eigs.num_iterations())};
+  return {cpu_seconds() - t, std::size_t(eigs.num_iterations())};
 }
 
 void solve_line(const std::string& model, const char* solver, double seconds, std::size_t restarts)
@@ -105,7 +119,8 @@ struct Row
 {
   std::string model;
   std::size_t vertices = 0, frames = 0, regions = 0;
-  double per_frame = 0., whole = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., first = 0., later = 0.;
+  double per_frame = 0., whole = 0., whole_wall = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., first = 0.,
+         later = 0.;
   double paper = 0.;
 };
 
@@ -142,19 +157,30 @@ int main(int argc, char** argv)
 
     // The whole sequence.
     {
-      const auto t = std::chrono::steady_clock::now();
+      const auto wall = std::chrono::steady_clock::now();
+      const double t = cpu_seconds();
       const RS::Kinematic_sequence_result<Mesh> s = RS::kinematic_reeb_graph_sequence(frames);
-      row.whole = B::seconds_since(t);
+      row.whole = cpu_seconds() - t;
+      row.whole_wall = B::seconds_since(wall);
       row.per_frame = row.whole / double(frames.size());
       row.regions = num_vertices(s.sequence.skeleton);
+    }
+
+    // The eigen solve of every frame as the sequence does it: every pattern
+    // first, then one numeric factorisation and one Lanczos run per frame.
+    {
+      std::vector<std::unique_ptr<const RS::Indexed_mesh<Mesh> > > im;
+      for(const Mesh& m : frames) im.emplace_back(new RS::Indexed_mesh<Mesh>(m));
+      RS::Laplace_beltrami_spectrum spectrum(im[0]->components(), im[0]->number_of_components(),
+                                             im[0]->number_of_vertices(), RS::Spectrum_options());
+      for(const auto& m : im) spectrum.include_pattern(m->arrays());
       for(std::size_t f = 0; f < frames.size(); ++f) {
-        double total = 0., eigen = 0.;
-        for(const auto& st : s.frames[f].timings) {
-          total += st.second;
-          if(st.first == "eigenpairs") eigen += st.second;
-        }
-        std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"seconds\":%.4f,\"eigenpairs\":%.4f}\n",
-                    q.model.c_str(), f, total, eigen);
+        const double t = cpu_seconds();
+        spectrum.update(im[f]->arrays());
+        const double eigen = cpu_seconds() - t;
+        std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"eigenpairs\":%.4f,"
+                    "\"analyses_so_far\":%zu}\n",
+                    q.model.c_str(), f, eigen, spectrum.number_of_analyses());
         if(f == 0) row.first = eigen;
         else row.later += eigen / double(frames.size() - 1);
       }
@@ -163,9 +189,9 @@ int main(int argc, char** argv)
     // The first frame alone through the method: the per-frame pipeline.
     row.pipeline = 1e300;
     for(int rep = 0; rep < 2; ++rep) {
-      const auto t = std::chrono::steady_clock::now();
+      const double t = cpu_seconds();
       const RS::Skeleton_result<Mesh> r = RS::kinematic_reeb_graph(frames[0]);
-      row.pipeline = (std::min)(row.pipeline, B::seconds_since(t));
+      row.pipeline = (std::min)(row.pipeline, cpu_seconds() - t);
     }
 
     // The eigen solves on the first frame's matrices.
@@ -194,19 +220,19 @@ int main(int argc, char** argv)
         if(rep == 1) solve_line(q.model, "sparselu", row.sparselu, r.second);
       }
       {
-        const auto t = std::chrono::steady_clock::now();
+        const double t = cpu_seconds();
         RS::Shift_invert_eigensolver solver;
         const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k);
-        row.ours = (std::min)(row.ours, B::seconds_since(t));
+        row.ours = (std::min)(row.ours, cpu_seconds() - t);
         if(rep == 1) solve_line(q.model, "ours", row.ours, e.restarts);
       }
     }
     std::printf("{\"bench\":\"kinematic\",\"model\":\"%s\",\"vertices\":%zu,\"frames\":%zu,\"regions\":%zu,"
-                "\"time_per_frame\":%.3f,\"whole_sequence\":%.3f,\"pipeline_one_frame\":%.3f,\"bare_ldlt\":%.3f,"
+                "\"time_per_frame\":%.3f,\"whole_sequence\":%.3f,\"whole_sequence_wall\":%.3f,\"pipeline_one_frame\":%.3f,\"bare_ldlt\":%.3f,"
                 "\"sparselu\":%.3f,\"ours\":%.3f,\"pipeline_over_bare_ldlt\":%.3f,\"ours_over_sparselu\":%.3f,"
                 "\"first_frame_eigenpairs\":%.3f,\"later_frames_eigenpairs\":%.3f,\"later_over_first_eigenpairs\":%.3f,"
                 "\"paper_time_per_frame\":%.2f}\n",
-                row.model.c_str(), row.vertices, row.frames, row.regions, row.per_frame, row.whole, row.pipeline,
+                row.model.c_str(), row.vertices, row.frames, row.regions, row.per_frame, row.whole, row.whole_wall, row.pipeline,
                 row.bare, row.sparselu, row.ours, row.pipeline / row.bare, row.ours / row.sparselu, row.first, row.later,
                 row.later / row.first, row.paper);
     std::fflush(stdout);
