@@ -270,6 +270,7 @@ int main(int argc, char** argv)
   }
   if(o.method != "lai")
     for(const std::string& note : ignored_options(o, composition_of(o))) print_error("note: " + note);
+  if(o.method == "lai" && o.was_given("--function")) print_error("note: --function is ignored: lai has no mapping function");
   try {
     return o.mesh_type == "polyhedron" ? run<Polyhedron>(o) : run<Surface_mesh>(o);
   } catch(const RS::Bad_input& e) {
