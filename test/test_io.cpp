@@ -1119,3 +1119,16 @@ TEST_CASE("read_mesh reads the binary PLY with triangle strips of the collection
   CHECK(num_faces(sm) == 268686);
   CHECK(CGAL::is_closed(sm));
 }
+
+TEST_CASE("a binary OFF header with counts near 2^31 is rejected before CGAL's header reader overflows",
+          "[io][read][off]")
+{
+  // The fuzzer's input (fuzz/seeds/off/binary_header_overflow.off): 3145732
+  // vertices and 1330005514 faces announced in a 31-byte file.  CGAL 5.5
+  // computes int(2.1 * (nv + nf)) from them (undefined behaviour).
+  Temp_dir tmp;
+  const std::string bytes("OFF BINARY\n\0" "0\0\4OFF\n4 4 0\n\0\0\0\4\0\0", 31);
+  std::string msg;
+  CHECK(problem_of<Surface_mesh>(tmp.write("overflow.off", bytes), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("announces 3145732 vertices, more than the file can hold"));
+}

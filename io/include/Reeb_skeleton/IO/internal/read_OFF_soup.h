@@ -37,7 +37,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cctype>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -277,6 +279,49 @@ void read_text_OFF(const std::string& data, const std::string& path, std::vector
   polygons = std::move(polys);
 }
 
+/// The vertex and face counts of a binary OFF header, read as CGAL 5.5's
+/// `File_header_OFF` reads them (keyword, `BINARY`, the rest of its line,
+/// then big-endian 32-bit integers, a dimension first for `nOFF`); false
+/// when the header is not of that form (CGAL's scanner then rejects it).
+/// Needed because CGAL computes `int(2.1 * (nv + nf))` from them before any
+/// check: counts near 2^31 overflow the int (undefined behaviour, found by
+/// the fuzzer on `OFF BINARY` followed by four arbitrary bytes).
+inline bool binary_OFF_counts(const std::string& data, long long& nv, long long& nf)
+{
+  std::size_t at = 0;
+  auto skip_blanks_and_comments = [&] {
+    while(at < data.size()) {
+      if(data[at] == '#')
+        while(at < data.size() && data[at] != '\n') ++at;
+      else if(std::isspace(static_cast<unsigned char>(data[at])))
+        ++at;
+      else
+        break;
+    }
+  };
+  skip_blanks_and_comments();
+  const std::size_t keyword = at;
+  while(at < data.size() && std::isalnum(static_cast<unsigned char>(data[at]))) ++at;
+  const std::string word = data.substr(keyword, at - keyword);
+  if(word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return false;
+  const bool n_dimensional = word.size() >= 4 && word[word.size() - 4] == 'n';
+  skip_blanks_and_comments();
+  if(data.compare(at, 6, "BINARY") != 0) return false;
+  at += 6;
+  if(at < data.size() && data[at++] != '\n')
+    while(at < data.size() && data[at++] != '\n') {}
+  auto int32 = [&](long long& v) {
+    if(at + 4 > data.size()) return false;
+    std::uint32_t u = 0;
+    for(int k = 0; k < 4; ++k) u = (u << 8) | static_cast<unsigned char>(data[at++]);
+    v = static_cast<std::int32_t>(u);
+    return true;
+  };
+  long long dimension = 0;
+  if(n_dimensional && !int32(dimension)) return false;
+  return int32(nv) && int32(nf);
+}
+
 /// Reads a binary OFF file with CGAL's scanner.  Counts are bounded by the
 /// bytes of the file before anything is allocated.
 template <class Point>
@@ -284,6 +329,15 @@ void read_binary_OFF(const std::string& data, const std::string& path, std::vect
                      Flat_polygons& polygons)
 {
   auto fail = [&](const std::string& what) { throw Bad_input(Input_problem::unreadable_file, path + ": " + what); };
+  // A binary vertex takes 12 bytes, a face at least 8: checked before CGAL's
+  // header reader sees counts it would overflow on (binary_OFF_counts).
+  long long header_nv = 0, header_nf = 0;
+  if(binary_OFF_counts(data, header_nv, header_nf)) {
+    if(header_nv < 0 || static_cast<unsigned long long>(header_nv) > data.size() / 12)
+      fail("the binary header announces " + std::to_string(header_nv) + " vertices, more than the file can hold");
+    if(header_nf < 0 || static_cast<unsigned long long>(header_nf) > data.size() / 8)
+      fail("the binary header announces " + std::to_string(header_nf) + " faces, more than the file can hold");
+  }
   Memory_streambuf buf(data.data(), data.size());
   std::istream is(&buf);
   CGAL::File_scanner_OFF scanner(is, /*verbose*/ false);
