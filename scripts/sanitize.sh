@@ -13,13 +13,10 @@ if [ "${1:-}" = "--build-only" ]; then build_only=1; shift; fi
 
 # UBSan checks stay recoverable so that scripts/ubsan.supp can silence the
 # dependencies' defects; halt_on_error below still makes every other report fatal.
-# (No precompiled headers here: clang validates a reused one against each
-# target's macro definitions, which differ between the tests.)
 flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="$flags" -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
   -DREEB_SKELETON_BUILD_EXAMPLES=OFF -DREEB_SKELETON_BUILD_BENCHMARKS=OFF -DREEB_SKELETON_BUILD_FUZZERS=ON \
-  -DREEB_SKELETON_PRECOMPILED_HEADERS=OFF \
   ${REEB_SKELETON_SHARED_DIR:+-DREEB_SKELETON_SHARED_DIR="$REEB_SKELETON_SHARED_DIR"} >/dev/null
 cmake --build "$build" -j "$jobs"
 [ "$build_only" = 1 ] && exit 0

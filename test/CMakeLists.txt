@@ -6,7 +6,7 @@ function(reeb_skeleton_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE Reeb_skeleton::IO Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  reeb_skeleton_check_target(${name} TEST)
+  reeb_skeleton_check_target(${name})
   target_compile_definitions(${name} PRIVATE
     REEB_SKELETON_DATA_DIR="${REEB_SKELETON_DATA_DIR}"
     REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}")
