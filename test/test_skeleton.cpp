@@ -8,9 +8,11 @@
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
 
+#include <Reeb_skeleton/Distance/Edge_dijkstra_distance.h>
 #include <Reeb_skeleton/Distance/Exact_geodesic_distance.h>
 #include <Reeb_skeleton/Distance/Heat_method_distance.h>
 #include <Reeb_skeleton/Distance/Ring_distance.h>
+#include <Reeb_skeleton/Distance/vertex_distances.h>
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
@@ -148,6 +150,51 @@ TEST_CASE("a sphere and ellipsoids give two feature points and a single branch",
   check(run(spheroid, RS::parameters::distance_policy(std::cref(exact))));
 }
 
+TEST_CASE("feature points are more than epsilon apart where candidates crowd", "[skeleton][known]")
+{
+  // SPEC step 2: a candidate within epsilon (of the diameter D) of an
+  // accepted point is rejected.  Smooth stars and spheres have one candidate
+  // per extremal region and cannot tell; on this triaxial ellipsoid the
+  // exact distance from one tip has two maxima next to the other tip (see
+  // the case above), so two candidates crowd there.  D is the method's
+  // estimate, never below the eccentricity of its first sweep vertex (the
+  // vertex farthest from the centroid), computed here; 1% of slack covers
+  // a tie between the two tips.
+  const Mesh m = mesh_of(T::geodesic_ellipsoid(2., 1., 0.85, 16));
+  const RS::Exact_geodesic_distance<Mesh> exact(m);
+  std::vector<double> d(num_vertices(m));
+  const auto dmap = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, m));
+  K::Vector_3 c(0., 0., 0.);
+  for(auto v : m.vertices()) c = c + (m.point(v) - CGAL::ORIGIN);
+  const K::Point_3 centroid = CGAL::ORIGIN + c / double(num_vertices(m));
+  Mesh::Vertex_index start = *m.vertices().begin();
+  for(auto v : m.vertices())
+    if(CGAL::squared_distance(m.point(v), centroid) > CGAL::squared_distance(m.point(start), centroid)) start = v;
+  RS::vertex_distances(m, exact, std::vector<Mesh::Vertex_index>{start}, dmap);
+  const double lower_d = 0.99 * *std::max_element(d.begin(), d.end());
+  auto closest_pair = [&](const std::vector<Mesh::Vertex_index>& points) {
+    double closest = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      RS::vertex_distances(m, exact, std::vector<Mesh::Vertex_index>{points[i]}, dmap);
+      for(std::size_t j = 0; j < points.size(); ++j)
+        if(j != i) closest = std::min(closest, d[std::size_t(points[j])]);
+    }
+    return closest;
+  };
+  double crowded = 0.;
+  for(const double epsilon : {0.05, 0.1, 0.2}) {
+    const auto r = RS::enhanced_topological_skeleton(m, RS::parameters::epsilon(epsilon).distance_policy(std::cref(exact)));
+    INFO("epsilon " << epsilon << ": " << r.feature_points.size() << " feature points");
+    REQUIRE(r.feature_points.size() >= 2);
+    const double closest = closest_pair(r.feature_points);
+    CHECK(closest >= epsilon * lower_d);
+    if(epsilon == 0.05) crowded = closest / lower_d;
+  }
+  // The crowd exists: the pair accepted at epsilon 0.05 is closer than 0.1 D,
+  // so at 0.1 the rejection had work to do.
+  CHECK(crowded < 0.1);
+}
+
 TEST_CASE("a star with k arms gives k feature points and k leaves, for every distance policy", "[skeleton][known]")
 {
   for(std::size_t k = 3; k <= 8; ++k) {
@@ -245,10 +292,12 @@ TEST_CASE("several components are processed one by one", "[skeleton][components]
   for(auto n : boost::make_iterator_range(vertices(r.skeleton))) components.insert(r.skeleton[n].component);
   CHECK(components == std::set<std::size_t>{0, 1});
   CHECK(RS::number_of_independent_cycles(r.skeleton) == 1); // the torus' cycle
-  const Summary star_alone = run(mesh_of(T::star(3, 48)));
+  // The star's three tips, as when it is alone; the torus has at least two
+  // (distinct ends of its distance function).
   std::size_t star_points = 0;
   for(auto v : r.feature_points) star_points += std::size_t(v) < offset;
-  CHECK(star_points == star_alone.feature_points);
+  CHECK(star_points == 3);
+  CHECK(r.feature_points.size() - star_points >= 2);
   // Every node lies in one component: its vertices agree.
   for(auto n : boost::make_iterator_range(vertices(r.skeleton)))
     for(auto v : r.skeleton[n].vertices) CHECK((std::size_t(v) >= offset) == (r.skeleton[n].component == 1));
@@ -419,7 +468,22 @@ TEST_CASE("results are also written to the user's property maps and output itera
   CHECK(fnode == r.face_node);
   CHECK(fvalue == r.function);
   CHECK(points == r.feature_points);
+  // What the maps hold is a partition that the skeleton's nodes agree with:
+  // every vertex in the node its map names, every face in the node of one of
+  // its vertices, one feature point per arm, f_m as SPEC.md defines it.
   CHECK(points.size() == 4);
+  for(auto v : m.vertices()) {
+    REQUIRE(vnode[v] < num_vertices(r.skeleton));
+    const auto& owned = r.skeleton[vnode[v]].vertices;
+    CHECK(std::find(owned.begin(), owned.end(), v) != owned.end());
+    CHECK((fvalue[v] >= 0. && fvalue[v] <= 1.)); // f_m is normalised to [0, 1] ...
+  }
+  for(auto v : points) CHECK(fvalue[v] == 1.); // ... with its maxima at the feature points
+  for(auto f : m.faces()) {
+    bool of_a_vertex = false;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) of_a_vertex = of_a_vertex || vnode[v] == fnode[f];
+    CHECK(of_a_vertex);
+  }
 }
 
 TEST_CASE("every method gives the same answer at any scale a double holds", "[skeleton][invariance][scale]")
