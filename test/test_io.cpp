@@ -1192,3 +1192,15 @@ TEST_CASE("a binary OFF header with counts near 2^31 is rejected before CGAL's h
   CHECK(problem_of<Surface_mesh>(tmp.write("overflow.off", bytes), &msg) == Input_problem::unreadable_file);
   CHECK_THAT(msg, Catch::Matchers::Contains("announces 3145732 vertices, more than the file can hold"));
 }
+
+TEST_CASE("a binary OFF header with an edge count near 2^31 is rejected before CGAL doubles it", "[io][read][off]")
+{
+  // The fuzzer's input (fuzz/seeds/off/binary_edge_count_overflow.off): 4
+  // vertices, 4 faces and 1381566976 edges (CGAL 5.5 computes 2 * ne in int).
+  Temp_dir tmp;
+  std::string bytes("OFF BINARY\n\0\0\0\4\0\0\0\4RY\n\0", 23);
+  bytes += std::string(31, '\0');
+  std::string msg;
+  CHECK(problem_of<Surface_mesh>(tmp.write("edges.off", bytes), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("edge count 1381566976 is out of range"));
+}

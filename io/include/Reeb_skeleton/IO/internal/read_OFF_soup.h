@@ -279,14 +279,14 @@ void read_text_OFF(const std::string& data, const std::string& path, std::vector
   polygons = std::move(polys);
 }
 
-/// The vertex and face counts of a binary OFF header, read as CGAL 5.5's
+/// The vertex, face and edge counts of a binary OFF header, read as CGAL 5.5's
 /// `File_header_OFF` reads them (keyword, `BINARY`, the rest of its line,
 /// then big-endian 32-bit integers, a dimension first for `nOFF`); false
 /// when the header is not of that form (CGAL's scanner then rejects it).
-/// Needed because CGAL computes `int(2.1 * (nv + nf))` from them before any
-/// check: counts near 2^31 overflow the int (undefined behaviour, found by
-/// the fuzzer on `OFF BINARY` followed by four arbitrary bytes).
-inline bool binary_OFF_counts(const std::string& data, long long& nv, long long& nf)
+/// Needed because CGAL computes `2 * ne` and `int(2.1 * (nv + nf))` from them
+/// before any check: counts near 2^31 overflow the int (undefined behaviour,
+/// found by the fuzzer on `OFF BINARY` followed by arbitrary bytes).
+inline bool binary_OFF_counts(const std::string& data, long long& nv, long long& nf, long long& ne)
 {
   std::size_t at = 0;
   auto skip_blanks_and_comments = [&] {
@@ -319,7 +319,7 @@ inline bool binary_OFF_counts(const std::string& data, long long& nv, long long&
   };
   long long dimension = 0;
   if(n_dimensional && !int32(dimension)) return false;
-  return int32(nv) && int32(nf);
+  return int32(nv) && int32(nf) && int32(ne);
 }
 
 /// Reads a binary OFF file with CGAL's scanner.  Counts are bounded by the
@@ -331,12 +331,15 @@ void read_binary_OFF(const std::string& data, const std::string& path, std::vect
   auto fail = [&](const std::string& what) { throw Bad_input(Input_problem::unreadable_file, path + ": " + what); };
   // A binary vertex takes 12 bytes, a face at least 8: checked before CGAL's
   // header reader sees counts it would overflow on (binary_OFF_counts).
-  long long header_nv = 0, header_nf = 0;
-  if(binary_OFF_counts(data, header_nv, header_nf)) {
+  long long header_nv = 0, header_nf = 0, header_ne = 0;
+  if(binary_OFF_counts(data, header_nv, header_nf, header_ne)) {
     if(header_nv < 0 || static_cast<unsigned long long>(header_nv) > data.size() / 12)
       fail("the binary header announces " + std::to_string(header_nv) + " vertices, more than the file can hold");
     if(header_nf < 0 || static_cast<unsigned long long>(header_nf) > data.size() / 8)
       fail("the binary header announces " + std::to_string(header_nf) + " faces, more than the file can hold");
+    // Binary OFF stores no edges: the count is unused, but CGAL doubles it.
+    if(header_ne < -(1LL << 30) || header_ne > (1LL << 30))
+      fail("the binary header's edge count " + std::to_string(header_ne) + " is out of range");
   }
   Memory_streambuf buf(data.data(), data.size());
   std::istream is(&buf);
