@@ -38,3 +38,6 @@ reeb_skeleton_add_benchmark(constriction_table constriction_table.cpp)
 # Every composition of feature points x distance x graph builder, with the
 # stability of the counts under a rigid motion (JSON lines and two tables).
 reeb_skeleton_add_benchmark(variant_benchmark variant_benchmark.cpp)
+# Feature points, constrictions, parts and ring leaves against the ground
+# truth of procedural articulated shapes (clean, moved, noisy, re-meshed).
+reeb_skeleton_add_benchmark(shape_quality_benchmark shape_quality_benchmark.cpp)
