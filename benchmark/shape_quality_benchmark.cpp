@@ -10,10 +10,14 @@
 //   shape_quality_benchmark [--split tune|test] [--seeds N] [--families a,b,...]
 //                           [--variants clean,noise0.2,...] [--faces F]
 //                           [--compositions] [--exact-max-vertices N] [--dump DIR]
+//                           [--from DIR] [--generate-only]
 //
 // `--split`: the seeds (tune: 1000.., test: 5000..); thresholds are chosen on
 // `tune` and the scores reported on `test` (default).  `--seeds`: shapes per
 // family (default 4).  `--faces`: target faces of the clean meshes (16000).
+// `--dump DIR` writes every instance (`write_instance`); `--from DIR` reads
+// them back instead of generating them (same seeds and variants);
+// `--generate-only` stops after generating (and dumping).
 //
 // Default run, per shape and variant, one JSON line
 //   {"bench":"shape_quality","family":...,"seed":...,"variant":...,"V":...,"F":...,
@@ -345,20 +349,17 @@ void print_composition_table(const std::vector<Composition_row>& rows, const std
 
 void dump(const T::Shape_instance& s, const std::string& dir)
 {
-  const std::string base = dir + "/" + s.truth.family + "_" + std::to_string(s.truth.seed) + "_" + s.variant;
-  T::write_off(s.soup, base + ".off");
-  std::ofstream labels(base + ".labels");
-  for(int l : s.face_part) labels << l << "\n";
+  T::write_instance(s, dir + "/" + s.truth.family + "_" + std::to_string(s.truth.seed) + "_" + s.variant);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string split = "test", dump_dir;
+  std::string split = "test", dump_dir, from_dir;
   std::size_t seeds = 4, exact_max = 12000;
   double faces = 16000.;
-  bool compositions = false;
+  bool compositions = false, generate_only = false;
   std::vector<std::string> families = T::articulated::family_names(), variants;
   for(const T::Shape_variant v : T::all_shape_variants()) variants.push_back(T::to_string(v));
   for(int i = 1; i < argc; ++i) {
@@ -378,6 +379,8 @@ int main(int argc, char** argv)
     else if(a == "--compositions") compositions = true;
     else if(a == "--exact-max-vertices") exact_max = std::stoul(value());
     else if(a == "--dump") dump_dir = value();
+    else if(a == "--from") from_dir = value();
+    else if(a == "--generate-only") generate_only = true;
     else {
       std::fprintf(stderr, "shape_quality_benchmark: unknown argument '%s'\n", a.c_str());
       return 2;
@@ -400,9 +403,12 @@ int main(int argc, char** argv)
       Clock::time_point t = Clock::now();
       T::Meshed_model mm;
       T::Shape_instance clean;
+      const std::string stored = from_dir + "/" + family + "_" + std::to_string(seed) + "_";
       try {
-        mm = T::mesh_model(T::articulated::make_model(family, seed), faces);
-        clean = T::make_clean_instance(mm);
+        if(from_dir.empty()) {
+          mm = T::mesh_model(T::articulated::make_model(family, seed), faces);
+          clean = T::make_clean_instance(mm);
+        }
       } catch(const std::exception& e) {
         std::printf("{\"bench\":\"shape_quality\",\"family\":\"%s\",\"seed\":%u,\"skipped\":\"%s\"}\n",
                     family.c_str(), seed, RS::benchmark::json_escape(e.what()).c_str());
@@ -421,7 +427,8 @@ int main(int argc, char** argv)
         t = Clock::now();
         T::Shape_instance s;
         try {
-          s = v == T::Shape_variant::clean ? clean : T::make_variant(mm, clean, v);
+          if(!from_dir.empty()) s = T::read_instance(stored + vname);
+          else s = v == T::Shape_variant::clean ? clean : T::make_variant(mm, clean, v);
         } catch(const std::exception& e) {
           std::printf("{\"bench\":\"shape_quality\",\"family\":\"%s\",\"seed\":%u,\"variant\":\"%s\",\"skipped\":\"%s\"}\n",
                       family.c_str(), seed, vname.c_str(), RS::benchmark::json_escape(e.what()).c_str());
@@ -429,6 +436,7 @@ int main(int argc, char** argv)
         }
         if(!dump_dir.empty()) dump(s, dump_dir);
         const double variant_seconds = seconds_since(t) + (v == T::Shape_variant::clean ? generation : 0.);
+        if(generate_only) continue;
         if(compositions) {
           run_compositions(s, exact_max, composition_rows);
           continue;

@@ -13,8 +13,9 @@
 //   - the limb tips (apex of each free end cap) and their radii,
 //   - the necks: local minima of a limb's r(s) at least `neck_min_depth`
 //     (12 %) narrower than the widest section on each side of it within the
-//     limb, with their centre on the axis, axis direction and radius; minima
-//     shallower than that but deeper than `shallow_min_depth` (3 %) are
+//     limb (the body counts as wider than any section on the side where a
+//     limb leaves it), with their centre on the axis, axis direction and
+//     radius; minima shallower than that but deeper than `shallow_min_depth` (3 %) are
 //     `shallow` (neither required nor wrong),
 //   - the junctions: where a limb leaves the body (the exit ring's centre),
 //     with the limb's radius there,
@@ -49,7 +50,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -351,7 +354,9 @@ public:
     std::vector<double> neck_s;
     for(int i = 1; i < n; ++i) {
       if(!(r[i] < r[i - 1] && r[i] <= r[i + 1])) continue;
-      const double left = *std::max_element(r.begin(), r.begin() + i + 1);
+      // Left of a limb that leaves a body lies the body, wider than the limb.
+      const double left = l.free_root ? *std::max_element(r.begin(), r.begin() + i + 1)
+                                      : std::numeric_limits<double>::infinity();
       const double right = *std::max_element(r.begin() + i, r.end());
       const double tube = std::min(left, right);
       const double depth = 1. - r[i] / tube;
@@ -900,7 +905,7 @@ inline Limb free_tube(Dice& dice, bool necks)
   l.free_root = true;
   if(necks) {
     const std::size_t k = 1 + dice.below(3);
-    for(std::size_t i = 0; i < k; ++i) try_neck(dice, l, 2.5 * R0, L - 2.5 * R0);
+    for(std::size_t i = 0; i < k || l.bumps.empty(); ++i) try_neck(dice, l, 2.5 * R0, L - 2.5 * R0);
   }
   return l;
 }
@@ -1179,6 +1184,65 @@ inline Shape_instance make_variant(const Meshed_model& mm, const Shape_instance&
     out.edge_length *= scale;
   }
   return out;
+}
+
+/// Writes `base.off` (the mesh, round-trip precision), `base.parts` (one
+/// label per face) and `base.truth` (the ground truth, one record a line), so
+/// that experiments need not re-mesh; `read_instance` reads them back.
+inline void write_instance(const Shape_instance& s, const std::string& base)
+{
+  write_off(s.soup, base + ".off");
+  std::ofstream parts(base + ".parts");
+  for(int l : s.face_part) parts << l << "\n";
+  std::ofstream t(base + ".truth");
+  t << std::setprecision(17);
+  const Shape_truth& g = s.truth;
+  t << "family " << g.family << "\nseed " << g.seed << "\nvariant " << s.variant << "\ngenus " << g.genus
+    << "\nedge_length " << s.edge_length << "\nmin_radius " << g.min_radius << "\nparts " << g.number_of_parts << "\n";
+  for(const Tip_truth& x : g.tips) t << "tip " << x.point << " " << x.radius << "\n";
+  for(const char* kind : {"neck", "shallow"})
+    for(const Neck_truth& x : std::string(kind) == "neck" ? g.necks : g.shallow)
+      t << kind << " " << x.center << " " << x.axis << " " << x.radius << " " << x.tube_radius << " " << x.depth << " "
+        << x.limb << "\n";
+  for(const Junction_truth& x : g.junctions) t << "junction " << x.center << " " << x.radius << "\n";
+  if(!parts || !t) throw std::runtime_error("write_instance: cannot write " + base);
+}
+
+inline Shape_instance read_instance(const std::string& base)
+{
+  Shape_instance s;
+  s.soup = read_off(base + ".off");
+  std::ifstream parts(base + ".parts");
+  for(int l; parts >> l;) s.face_part.push_back(l);
+  std::ifstream t(base + ".truth");
+  if(!t || s.face_part.size() != s.soup.triangles.size())
+    throw std::runtime_error("read_instance: cannot read " + base);
+  Shape_truth& g = s.truth;
+  for(std::string key; t >> key;) {
+    if(key == "family") t >> g.family;
+    else if(key == "seed") t >> g.seed;
+    else if(key == "variant") t >> s.variant;
+    else if(key == "genus") t >> g.genus;
+    else if(key == "edge_length") t >> s.edge_length;
+    else if(key == "min_radius") t >> g.min_radius;
+    else if(key == "parts") t >> g.number_of_parts;
+    else if(key == "tip") {
+      Tip_truth x;
+      t >> x.point >> x.radius;
+      g.tips.push_back(x);
+    } else if(key == "neck" || key == "shallow") {
+      Neck_truth x;
+      t >> x.center >> x.axis >> x.radius >> x.tube_radius >> x.depth >> x.limb;
+      (key == "neck" ? g.necks : g.shallow).push_back(x);
+    } else if(key == "junction") {
+      Junction_truth x;
+      t >> x.center >> x.radius;
+      g.junctions.push_back(x);
+    } else {
+      throw std::runtime_error("read_instance: unknown record '" + key + "' in " + base + ".truth");
+    }
+  }
+  return s;
 }
 
 /// The seeds of a split: `tune` seeds are for choosing thresholds, `test`
