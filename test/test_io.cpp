@@ -2,12 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Reading meshes (good and bad files, both mesh types), the in-memory input
-// check, connected components, and the writers (JSON, .seg, PLY, polylines).
+// check, connected components, and the writers (.seg, PLY, polylines).
 
 #include <catch2/catch.hpp>
 
 #include <Reeb_skeleton/IO/read_mesh.h>
-#include <Reeb_skeleton/IO/Json_writer.h>
 #include <Reeb_skeleton/IO/write_ply.h>
 #include <Reeb_skeleton/IO/write_polylines.h>
 #include <Reeb_skeleton/IO/write_segmentation.h>
@@ -15,6 +14,7 @@
 #include <Reeb_skeleton/connected_components.h>
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/parameters.h>
+#include <Reeb_skeleton/repair_triangle_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/Polyhedron_iostream.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -224,6 +225,14 @@ std::vector<std::array<Point, 3> > tet_facets()
   return f;
 }
 
+std::string slurp_prefix(const std::string& path, std::size_t n)
+{
+  std::ifstream is(path, std::ios::binary);
+  std::string s(n, '\0');
+  is.read(&s[0], std::streamsize(n));
+  return s.substr(0, std::size_t(is.gcount()));
+}
+
 bool shared_data_available()
 {
   return fs::is_directory(REEB_SKELETON_SHARED_DIR);
@@ -293,6 +302,8 @@ TEMPLATE_TEST_CASE("read_mesh accepts boundaries and several components", "[io][
     Reeb_skeleton::IO::read_mesh(tmp.write("hole.off", off(tet_vertices, "3 0 2 1\n3 0 1 3\n3 0 3 2\n", 4, 3)), tm);
     CHECK(num_faces(tm) == 3);
     CHECK(!CGAL::is_closed(tm));
+    CHECK(CGAL::is_valid_polygon_mesh(tm));
+    for(auto v : vertices(tm)) CHECK(bool(CGAL::is_border(v, tm)) == bool(get(CGAL::get_initialized_vertex_index_map(tm), v) != 0));
     CHECK(points_in_order(tm) == tet_points);
     Reeb_skeleton::check_input(tm);
   }
@@ -410,7 +421,7 @@ TEMPLATE_TEST_CASE("read_mesh names what is wrong with a file", "[io][read][erro
     // Counts the file cannot hold: refused before any allocation.
     CHECK(problem_of<TestType>(tmp.write("huge_nv.off", "OFF\n100000000 4 0\n0 0 0\n"), &msg) ==
           Input_problem::unreadable_file);
-    CHECK_THAT(msg, Catch::Matchers::Contains("ends after 1 of 100000000 vertices"));
+    CHECK_THAT(msg, Catch::Matchers::Contains("announces 100000000 vertices, more than the"));
     CHECK(problem_of<TestType>(tmp.write("huge_face.off", off(tet_vertices, "100000000 0 1 2\n", 4, 1)), &msg) ==
           Input_problem::unreadable_file);
     CHECK(problem_of<TestType>(tmp.write("neg_face.off", off(tet_vertices, "-1 0 1 2\n", 4, 1))) ==
@@ -655,74 +666,308 @@ TEST_CASE("check_input rejects bad meshes built in memory", "[io][check_input]")
 // ---------------------------------------------------------------------------
 // Writers
 
-TEST_CASE("Json_writer writes structure, escapes and numbers deterministically", "[io][json]")
+// ---------------------------------------------------------------------------
+// What follows the faces, binary OFF, byte order marks, header counts
+
+TEMPLATE_TEST_CASE("read_mesh applies one documented rule to what follows an OFF file's faces", "[io][read][off]",
+                   Surface_mesh, Polyhedron)
 {
-  using Reeb_skeleton::IO::Json_writer;
+  Temp_dir tmp;
+  // One open triangle: 3 vertices, 1 face, 1 boundary loop whatever follows it.
+  const std::string triangle = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  for(const std::string& tail : {std::string(""), std::string("end\n"), std::string("% a comment\n"),
+                                 std::string("\x1a"), std::string("\n\n# done\n"), std::string("END")}) {
+    INFO("tail '" << tail << "'");
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(tmp.write("tri.off", triangle + tail), tm);
+    CHECK(num_vertices(tm) == 3);
+    CHECK(num_faces(tm) == 1);
+    CHECK(!CGAL::is_closed(tm));
+  }
+  // Another face line, or text: rejected with the line.
+  std::string msg;
+  CHECK(problem_of<TestType>(tmp.write("extra.off", triangle + "3 0 2 1\n"), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("content after the 1 faces the header announces: '3 0 2 1'"));
+  CHECK_THAT(msg, Catch::Matchers::Contains("(line 7)"));
+  CHECK(problem_of<TestType>(tmp.write("junk.off", tet_off() + "trailing words\n"), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("(line 11)"));
+  // A face whose line lists fewer vertices than it announces does not eat the next line.
+  CHECK(problem_of<TestType>(tmp.write("short.off", off(tet_vertices, "3 0 2\n3 0 1 3\n", 4, 2)), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("face 0 announces 3 vertices but lists 2 (line 7)"));
+  CHECK(problem_of<TestType>(tmp.write("frac.off", off(tet_vertices, "3 0 2.5 1\n", 4, 1)), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("'2.5' is not a vertex index"));
+}
+
+TEMPLATE_TEST_CASE("read_mesh reads every OFF variant, binary OFF and byte order marks", "[io][read][off]",
+                   Surface_mesh, Polyhedron)
+{
+  Temp_dir tmp;
+  const std::string bom = "\xEF\xBB\xBF";
+  std::vector<std::string> paths;
+  paths.push_back(tmp.write("tet_coff.off", "COFF\n4 4 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 1 1 1 1\n"
+                                            "0 0 1 0 0 0 0\n" + std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_noff.off", "NOFF 4 4 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n0 0 1 0 0 1\n" +
+                                            std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_4off.off", "4OFF\n4 4 0\n0 0 0 2\n2 0 0 2\n0 3 0 3\n0 0 0.5 0.5\n" +
+                                            std::string(tet_faces)));
+  paths.push_back(tmp.write("tet_colours.off", off(tet_vertices, "3 0 2 1 1 0 0\n3 0 1 3 0.5 0.5 0.5 1\n"
+                                                                 "3 0 3 2\n3 1 2 3 # last\n", 4, 4)));
+  paths.push_back(tmp.write("bom.off", bom + tet_off()));
+  paths.push_back(tmp.write("bom.obj", bom + "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"));
+  paths.push_back(tmp.write("bom.ply", bom + "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
+                                             "property double y\nproperty double z\nelement face 4\n"
+                                             "property list uchar uint vertex_indices\nend_header\n" +
+                                             std::string(tet_vertices) + tet_faces));
   {
-    std::ostringstream os;
-    Json_writer w(os);
-    w.begin_object();
-    w.member("name", "a \"b\" \\ c\n\t\x01");
-    w.member("count", std::size_t(3));
-    w.member("negative", -7);
-    w.member("ok", true);
-    w.key("nothing").null();
-    w.key("point").begin_array(true).value(0.1).value(1.0).value(-2.5e-300).end_array();
-    w.key("bad").array(std::vector<double>{std::nan(""), std::numeric_limits<double>::infinity(), 3.0});
-    w.key("empty").begin_array().end_array();
-    w.key("nested").begin_array();
-    w.begin_object().member("id", 0).key("v").array(std::vector<int>{1, 2}).end_object();
-    w.begin_object(true).member("id", 1).key("o").begin_object().end_object().end_object();
-    w.end_array();
-    w.end_object();
-    CHECK(w.complete());
-    const std::string expected =
-      "{\n"
-      "  \"name\": \"a \\\"b\\\" \\\\ c\\n\\t\\u0001\",\n"
-      "  \"count\": 3,\n"
-      "  \"negative\": -7,\n"
-      "  \"ok\": true,\n"
-      "  \"nothing\": null,\n"
-      "  \"point\": [0.1, 1, -2.5e-300],\n"
-      "  \"bad\": [null, null, 3],\n"
-      "  \"empty\": [],\n"
-      "  \"nested\": [\n"
-      "    {\n"
-      "      \"id\": 0,\n"
-      "      \"v\": [1, 2]\n"
-      "    },\n"
-      "    {\"id\": 1, \"o\": {}}\n"
-      "  ]\n"
-      "}\n";
-    CHECK(os.str() == expected);
+    // Binary OFF as CGAL writes it (big-endian, a colour count after every face).
+    Polyhedron p;
+    Reeb_skeleton::IO::read_mesh(tmp.write("tet.off", tet_off()), p);
+    std::ofstream os((tmp.dir / "binary.off").string(), std::ios::binary);
+    CGAL::IO::set_binary_mode(os);
+    os << p;
+    os.close();
+    REQUIRE(slurp_prefix((tmp.dir / "binary.off").string(), 10) == "OFF BINARY");
+    paths.push_back((tmp.dir / "binary.off").string());
+  }
+  for(const std::string& path : paths) {
+    INFO(path);
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(path, tm);
+    require_tetrahedron_in_file_order(tm);
   }
   {
     std::ostringstream os;
-    Json_writer w(os, 0);
-    w.begin_array().value("x").begin_object().member("k", 1.5).end_object().end_array();
-    CHECK(os.str() == "[\"x\",{\"k\":1.5}]");
+    os << bom << "solid tet\n";
+    for(const auto& f : tet_facets()) {
+      os << " facet normal 0 0 0\n  outer loop\n";
+      for(const Point& p : f) os << "   vertex " << p << "\n";
+      os << "  endloop\n endfacet\n";
+    }
+    os << "endsolid tet\n";
+    TestType tm;
+    Reeb_skeleton::IO::read_mesh(tmp.write("bom.stl", os.str()), tm);
+    CHECK(num_faces(tm) == 4);
+    CHECK(CGAL::is_closed(tm));
   }
-  // Round trip of doubles, and UTF-8 handling.
-  for(double x : {0.1, 1.0 / 3.0, 2.0 / 3.0 * 1e-17, 123456789.123456789, -0.0, 5e-324, 1.7976931348623157e308}) {
-    std::ostringstream os;
-    Json_writer(os, 0).value(x);
-    CHECK(std::strtod(os.str().c_str(), nullptr) == x);
+}
+
+TEMPLATE_TEST_CASE("read_mesh reads every facet of a binary STL whose header count is too small", "[io][read][stl]",
+                   Surface_mesh, Polyhedron)
+{
+  Temp_dir tmp;
+  std::string s = binary_stl(tet_facets());
+  const std::uint32_t two = 2;
+  std::memcpy(&s[80], &two, 4);
+  TestType tm;
+  const Reeb_skeleton::IO::Read_mesh_info info = Reeb_skeleton::IO::read_mesh(tmp.write("short_count.stl", s), tm);
+  CHECK(num_faces(tm) == 4);
+  CHECK(CGAL::is_closed(tm));
+  REQUIRE(info.warnings.size() == 1);
+  CHECK_THAT(info.warnings[0], Catch::Matchers::Contains("announces 2 facets but the file holds 4"));
+  // Bytes that are not whole facets: corrupt.
+  CHECK(problem_of<TestType>(tmp.write("ragged.stl", s + "0123456789")) == Input_problem::unreadable_file);
+}
+
+TEMPLATE_TEST_CASE("read_mesh builds a vertex of high valence in linear time and a valid mesh", "[io][read]",
+                   Surface_mesh, Polyhedron)
+{
+  // A double cone with two tips of valence n, and a fan (disk) around a
+  // border vertex: CGAL's soup-to-mesh conversion was quadratic in n.
+  const std::size_t n = 20000;
+  std::ostringstream os;
+  os << "OFF\n" << n + 2 << " " << 2 * n << " 0\n0 0 1\n0 0 -1\n";
+  for(std::size_t i = 0; i < n; ++i)
+    os << std::cos(6.283185307179586 * double(i) / double(n)) << " " << std::sin(6.283185307179586 * double(i) / double(n))
+       << " 0\n";
+  for(std::size_t i = 0; i < n; ++i) os << "3 0 " << 2 + i << " " << 2 + (i + 1) % n << "\n";
+  for(std::size_t i = 0; i < n; ++i) os << "3 1 " << 2 + (i + 1) % n << " " << 2 + i << "\n";
+  Temp_dir tmp;
+  TestType tm;
+  Reeb_skeleton::IO::read_mesh(tmp.write("cone.off", os.str()), tm);
+  CHECK(num_vertices(tm) == n + 2);
+  CHECK(num_faces(tm) == 2 * n);
+  CHECK(CGAL::is_closed(tm));
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  Reeb_skeleton::check_input(tm);
+  // An open fan: the tip is on the border.
+  std::ostringstream fan;
+  fan << "OFF\n" << n + 1 << " " << n - 1 << " 0\n0 0 0\n";
+  for(std::size_t i = 0; i < n; ++i) fan << std::cos(3. * double(i) / double(n)) << " " << std::sin(3. * double(i) / double(n)) << " 0\n";
+  for(std::size_t i = 0; i + 1 < n; ++i) fan << "3 0 " << 1 + i << " " << 2 + i << "\n";
+  TestType disk;
+  Reeb_skeleton::IO::read_mesh(tmp.write("fan.off", fan.str()), disk);
+  CHECK(CGAL::is_valid_polygon_mesh(disk));
+  std::size_t border_vertices = 0;
+  for(auto v : vertices(disk)) border_vertices += bool(CGAL::is_border(v, disk));
+  CHECK(border_vertices == n + 1);
+  Reeb_skeleton::check_input(disk);
+}
+
+TEST_CASE("writers leave no partial file behind", "[io][write]")
+{
+  Temp_dir tmp;
+  const std::string path = tmp.write("kept.seg", "7\n");
+  // A write that fails half-way keeps the old file and leaves no temporary.
+  CHECK_THROWS_AS(Reeb_skeleton::IO::internal::write_file(path, [](std::ostream& os) {
+                    os << "1\n2\n";
+                    throw std::runtime_error("interrupted");
+                  }),
+                  std::runtime_error);
+  std::ifstream is(path);
+  std::string content((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  CHECK(content == "7\n");
+  std::size_t files = 0;
+  for(auto it = fs::directory_iterator(tmp.dir); it != fs::directory_iterator(); ++it) ++files;
+  CHECK(files == 1);
+  // A complete write replaces it.
+  Reeb_skeleton::IO::write_segmentation(path, std::vector<int>{1, 2});
+  std::ifstream again(path);
+  CHECK(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()) == "1\n2\n");
+  // A full device: the error is reported, once, with the reason.
+  if(fs::exists("/dev/full")) {
+    try {
+      Reeb_skeleton::IO::write_segmentation("/dev/full", std::vector<int>(100000, 1));
+      FAIL("no error writing to /dev/full");
+    } catch(const Reeb_skeleton::IO::Write_error& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains("cannot write '/dev/full'"));
+    }
   }
-  CHECK(Json_writer::quote("caf\xc3\xa9") == "\"caf\xc3\xa9\"");
-  CHECK(Json_writer::quote("bad\xff byte") == "\"bad\\ufffd byte\"");
-  CHECK(Json_writer::quote("\xe2\x82") == "\"\\ufffd\\ufffd\"");
-  // Misuse.
+  // A missing folder.
+  CHECK_THROWS_AS(Reeb_skeleton::IO::write_segmentation((tmp.dir / "no" / "x.seg").string(), std::vector<int>{1}),
+                  Reeb_skeleton::IO::Write_error);
+}
+
+// ---------------------------------------------------------------------------
+// Repair of triangle soups
+
+namespace {
+
+typedef std::vector<std::vector<std::size_t> > Polygons;
+
+// The maps of a repair agree with the geometry: every vertex sits where its
+// input vertex sits, and every kept face has the corners of its input face
+// (in the same or the reversed cyclic order).
+void check_repair_maps(const std::vector<Point>& in_points, const Polygons& in_polygons,
+                       const std::vector<Point>& points, const Polygons& polygons, const Reeb_skeleton::Soup_repair& r)
+{
+  const std::size_t none = Reeb_skeleton::Soup_repair::none;
+  REQUIRE(r.vertex_of_input.size() == in_points.size());
+  REQUIRE(r.face_of_input.size() == in_polygons.size());
+  REQUIRE(r.input_vertex.size() == points.size());
+  REQUIRE(r.input_face.size() == polygons.size());
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    REQUIRE(r.input_vertex[v] != none);
+    CHECK(points[v] == in_points[r.input_vertex[v]]);
+  }
+  for(std::size_t i = 0; i < in_points.size(); ++i)
+    if(r.vertex_of_input[i] != none) CHECK(points[r.vertex_of_input[i]] == in_points[i]);
+  for(std::size_t f = 0; f < in_polygons.size(); ++f) {
+    if(r.face_of_input[f] == none) continue;
+    const auto& p = polygons[r.face_of_input[f]];
+    const auto& q = in_polygons[f];
+    REQUIRE(p.size() == 3);
+    std::array<Point, 3> a = {points[p[0]], points[p[1]], points[p[2]]}, b = {in_points[q[0]], in_points[q[1]], in_points[q[2]]};
+    bool same = false;
+    for(int rot = 0; rot < 3; ++rot)
+      for(int dir : {1, 2})
+        same = same || (a[0] == b[rot] && a[1] == b[(rot + dir) % 3] && a[2] == b[(rot + 2 * dir) % 3]);
+    CHECK(same);
+    CHECK(r.input_face[r.face_of_input[f]] == f);
+  }
+  for(std::size_t g = 0; g < polygons.size(); ++g) {
+    if(r.input_face[g] == none) continue; // made by the repair
+    CHECK(r.face_of_input[r.input_face[g]] == g);
+  }
+}
+
+struct Repaired
+{
+  std::vector<Point> points;
+  Polygons polygons;
+  Reeb_skeleton::Soup_repair repair;
+};
+
+Repaired repaired(const std::vector<Point>& in_points, const Polygons& in_polygons)
+{
+  Repaired out{in_points, in_polygons, {}};
+  out.repair = Reeb_skeleton::repair_triangle_soup(out.points, out.polygons);
+  check_repair_maps(in_points, in_polygons, out.points, out.polygons, out.repair);
+  Surface_mesh sm;
+  Reeb_skeleton::IO::triangle_soup_to_mesh(out.points, out.polygons, sm);
+  Reeb_skeleton::check_input(sm);
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("repair_triangle_soup fixes what is safely fixable and keeps the maps", "[io][repair]")
+{
+  const std::vector<Point> tp = tet_points;
+  const Polygons tf = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  SECTION("a valid soup is left alone")
   {
-    std::ostringstream os;
-    Json_writer w(os);
-    w.begin_object();
-    CHECK_THROWS_AS(w.value(1), std::logic_error);
-    CHECK_THROWS_AS(w.end_array(), std::logic_error);
-    w.key("a");
-    CHECK_THROWS_AS(w.key("b"), std::logic_error);
-    CHECK_THROWS_AS(w.end_object(), std::logic_error);
-    w.value(1).end_object();
-    CHECK_THROWS_AS(w.value(2), std::logic_error);
+    const Repaired r = repaired(tp, tf);
+    CHECK(!r.repair.changed());
+    CHECK(r.points == tp);
+    CHECK(r.polygons == tf);
+  }
+  SECTION("isolated vertices")
+  {
+    std::vector<Point> p = {Point(9, 9, 9)};
+    p.insert(p.end(), tp.begin(), tp.end());
+    p.push_back(Point(7, 7, 7));
+    const Polygons f = {{1, 3, 2}, {1, 2, 4}, {1, 4, 3}, {2, 3, 4}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.isolated_vertices == 2);
+    CHECK(r.repair.vertex_of_input[0] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.vertex_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.points.size() == 4);
+    CHECK(r.repair.changes == std::vector<std::string>{"removed 2 isolated vertices"});
+  }
+  SECTION("duplicate points, faces that repeat a vertex, duplicate faces")
+  {
+    // Vertex 4 is a copy of vertex 0; face 4 repeats a vertex once merged; face 5 repeats face 0.
+    std::vector<Point> p = tp;
+    p.push_back(tp[0]);
+    const Polygons f = {{0, 2, 1}, {4, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 4, 1}, {2, 1, 0}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.merged_points == 1);
+    CHECK(r.repair.removed_faces == 2);
+    CHECK(r.repair.vertex_of_input[4] == r.repair.vertex_of_input[0]);
+    CHECK(r.repair.face_of_input[4] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.face_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.polygons.size() == 4);
+  }
+  SECTION("a bow-tie vertex, an edge with three faces, a Moebius strip, reversed faces")
+  {
+    const std::vector<Point> bow = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(-1, 0, 0), Point(-1, -1, 0)};
+    const Repaired b = repaired(bow, {{0, 1, 2}, {0, 3, 4}});
+    CHECK(b.repair.duplicated_vertices == 1);
+    CHECK(b.points.size() == 6);
+    const std::vector<Point> fin = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, -1, 0), Point(0, 0, 1)};
+    const Repaired e = repaired(fin, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+    CHECK(e.repair.duplicated_vertices >= 2);
+    const std::vector<Point> m = {Point(1, 0, 0), Point(0.3, 0.95, 0.2), Point(-0.8, 0.6, -0.2), Point(-0.8, -0.6, 0.2),
+                                  Point(0.3, -0.95, -0.2)};
+    const Repaired mo = repaired(m, {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 0}, {4, 0, 1}});
+    CHECK(mo.repair.duplicated_vertices > 0);
+    const Repaired flipped = repaired(tp, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}});
+    CHECK(flipped.repair.reoriented_faces == 1);
+    CHECK(flipped.repair.duplicated_vertices == 0);
+  }
+  SECTION("a face of zero area with distinct vertices")
+  {
+    // A tetrahedron whose edge (0, 1) is split at its middle 4 on one side
+    // only; the flat face (1, 0, 4) closes the gap.
+    const std::vector<Point> p = {Point(0, 0, 0), Point(2, 0, 0), Point(0, 2, 0), Point(0, 0, 2), Point(1, 0, 0)};
+    const Polygons f = {{0, 2, 4}, {4, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {1, 0, 4}};
+    const Repaired r = repaired(p, f);
+    CHECK(r.repair.removed_faces >= 1);
+    CHECK(r.repair.face_of_input[5] == Reeb_skeleton::Soup_repair::none);
+    CHECK(r.repair.face_of_input[0] != Reeb_skeleton::Soup_repair::none); // far from the flat face
   }
 }
 
