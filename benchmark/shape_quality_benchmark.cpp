@@ -276,7 +276,7 @@ void run_compositions(const T::Shape_instance& s, std::size_t exact_max, std::ve
   for(const char* d : distance_names) {
     if(std::string(d) == "exact" && num_vertices(m) > exact_max) continue;
     Clock::time_point t = Clock::now();
-    const CLI::Any_distance<Mesh> dist = CLI::make_distance(d, m);
+    const CLI::Any_distance dist = CLI::make_distance(d, m);
     const double setup = seconds_since(t);
     for(const char* f : feature_names)
       for(const char* g : graph_names) {

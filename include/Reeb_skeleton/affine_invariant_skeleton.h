@@ -115,9 +115,11 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, curvature_threshold_t,
                                "give the threshold to the feature-point policy");
   static_assert(!internal::has_parameter<NamedParameters, internal_np::epsilon_t>() &&
-                  !internal::has_parameter<NamedParameters, internal_np::diameter_iterations_t>(),
-                "epsilon and diameter_iterations are parameters of the crossed extrema: pass "
-                "Crossed_extrema_features(epsilon) as the feature_point_policy");
+                  !internal::has_parameter<NamedParameters, internal_np::diameter_iterations_t>() &&
+                  !internal::has_parameter<NamedParameters, internal_np::extrema_rule_t>() &&
+                  !internal::has_parameter<NamedParameters, internal_np::extrema_persistence_t>(),
+                "epsilon, diameter_iterations, extrema_rule and extrema_persistence are parameters of the "
+                "crossed extrema: pass Crossed_extrema_features(epsilon, ...) as the feature_point_policy");
   auto tailor = [&] {
     std::vector<double> radii; // empty: Tailor's defaults
     auto r = parameters::get_parameter(np, internal_np::tailor_radii);

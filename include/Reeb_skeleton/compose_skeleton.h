@@ -14,6 +14,7 @@
 
 #include <Reeb_skeleton/Indexed_mesh.h>
 #include <Reeb_skeleton/Mapping/Mapping.h>
+#include <Reeb_skeleton/Segmentation/connected_parts.h>
 #include <Reeb_skeleton/Skeleton_result.h>
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
@@ -140,9 +141,13 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   refinement(mesh, m, g, r);
   timer.done("refinement");
 
+  // Every part one edge-connected set of vertices and of faces (doc/shape_quality.md).
+  const bool connected = parameters::choose_parameter(parameters::get_parameter(np, internal_np::connected_parts), true);
+  if(connected) connect_region_vertices(mesh.arrays(), m.function, g);
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
   assign_face_nodes(mesh, g, r);
+  if(connected) make_labels_connected(face_adjacency(mesh.mesh(), r.face_index_map), r.face_node);
   write_outputs(mesh, r, np);
   timer.done("output");
   return r;
@@ -178,6 +183,9 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
 ///   \cgalParamNBegin{progress} \cgalParamDescription{a `Progress_callback`, called per stage} \cgalParamNEnd
+///   \cgalParamNBegin{connected_parts} \cgalParamDescription{`true`: every node owns one edge-connected set of
+///     vertices and one of faces (stray pieces go to the neighbouring part they share most edges with);
+///     `false`: the sweep's regions as they are} \cgalParamDefault{`true`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

@@ -41,6 +41,10 @@ namespace Reeb_skeleton {
 ///     geodesic diameter, in (0, 1)} \cgalParamDefault{0.05} \cgalParamNEnd
 ///   \cgalParamNBegin{diameter_iterations} \cgalParamDescription{rounds of double sweep and probe of the diameter}
 ///     \cgalParamDefault{8} \cgalParamNEnd
+///   \cgalParamNBegin{extrema_rule} \cgalParamDescription{`Extrema_rule::persistent` or `literal` (the paper's
+///     1-ring extrema)} \cgalParamDefault{`Extrema_rule::persistent`} \cgalParamNEnd
+///   \cgalParamNBegin{extrema_persistence} \cgalParamDescription{persistence of a persistent extremum, a fraction
+///     of the largest distance, in [0, 1]} \cgalParamDefault{`epsilon`} \cgalParamNEnd
 ///   \cgalParamNBegin{mapping_policy} \cgalParamDescription{a `MappingFunctionPolicy`} \cgalParamDefault{`Feature_point_mapping`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_function_map} \cgalParamDescription{a readable vertex map of `double` swept instead of
 ///     f_m (no feature points are computed); excludes the feature-point, mapping and distance parameters} \cgalParamNEnd
@@ -70,13 +74,20 @@ enhanced_topological_skeleton(const TriangleMesh& tm, const NamedParameters& np 
                                "give epsilon to the feature-point policy");
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, diameter_iterations_t,
                                "give diameter_iterations to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, extrema_rule_t,
+                               "give the extrema rule to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, extrema_persistence_t,
+                               "give the persistence to the feature-point policy");
   static_assert(!internal::has_parameter<NamedParameters, internal_np::tailor_radii_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::curvature_threshold_t>(),
                 "tailor_radii and curvature_threshold are parameters of affine_invariant_skeleton(); "
                 "here pass Curvature_region_features(radii, threshold) as the feature_point_policy");
   auto crossed = [&] {
-    return Crossed_extrema_features(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
-                                    choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
+    return Crossed_extrema_features(
+      choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
+      choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
+      choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent),
+      choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
   };
   return internal::compose_method<Edge_dijkstra_distance>(tm, crossed, Contour_graph(), true, np);
 }

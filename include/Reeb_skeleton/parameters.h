@@ -70,7 +70,21 @@
 #define REEB_SKELETON_FEATURE_PARAMETERS(X)
 
 // Robust feature points, constriction tests, part clean-up.
-#define REEB_SKELETON_QUALITY_PARAMETERS(X)
+#define REEB_SKELETON_QUALITY_PARAMETERS(X)                                      \
+  X(extrema_rule_t, extrema_rule, extrema_rule)                                   \
+  X(extrema_persistence_t, extrema_persistence, extrema_persistence)             \
+  X(constriction_rule_t, constriction_rule, constriction_rule)                   \
+  X(constriction_min_depth_t, constriction_min_depth, constriction_min_depth)    \
+  X(constriction_min_prominence_t, constriction_min_prominence, constriction_min_prominence) \
+  X(constriction_min_part_fraction_t, constriction_min_part_fraction, constriction_min_part_fraction) \
+  X(constriction_min_part_vertices_t, constriction_min_part_vertices, constriction_min_part_vertices) \
+  X(constriction_min_samples_t, constriction_min_samples, constriction_min_samples) \
+  X(constriction_min_scaled_depth_t, constriction_min_scaled_depth, constriction_min_scaled_depth) \
+  X(constriction_min_narrowing_t, constriction_min_narrowing, constriction_min_narrowing) \
+  X(constriction_width_samples_t, constriction_width_samples, constriction_width_samples) \
+  X(connected_parts_t, connected_parts, connected_parts)                          \
+  X(min_part_area_fraction_t, min_part_area_fraction, min_part_area_fraction)    \
+  X(tailor_sampling_t, tailor_sampling, tailor_sampling)
 
 namespace Reeb_skeleton {
 

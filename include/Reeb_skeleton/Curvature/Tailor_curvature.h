@@ -18,6 +18,7 @@
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Curvature_policy_base.h>
 #include <Reeb_skeleton/internal/run_in_threads.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 #include <cstdint>
 #include <iterator>
 #include <memory>
+#include <queue>
+#include <tuple>
 #include <string>
 #include <thread>
 #include <utility>
@@ -409,6 +412,94 @@ std::vector<double> to_radii(const Range& r)
   return std::vector<double>(std::begin(r), std::end(r));
 }
 
+/// Vertices spread over the surface about `spacing` apart along the edges:
+/// taken greedily in increasing edge distance from a canonical vertex of each
+/// component (the one farthest from the component's centroid, ties lowest
+/// index), a vertex becomes a sample when no sample lies within `spacing` of
+/// it.  So the sample depends on the geometry and the connectivity only, not
+/// on the numbering (up to exact ties).  `nearest[v]` receives the position in
+/// the result of the sample closest to v along the edges.  O(n log n): each
+/// acceptance explores only the ball of radius `spacing` where it improves the
+/// coverage.
+inline std::vector<Mesh_arrays::index> geodesic_sample(const Mesh_arrays& a, double spacing,
+                                                       std::vector<Mesh_arrays::index>& nearest)
+{
+  typedef Mesh_arrays::index index;
+  typedef std::pair<double, index> Entry;
+  const index n = a.number_of_real_vertices;
+  std::vector<index> comp;
+  const index nc = connected_components(a, comp);
+  std::vector<Vec3> centroid(nc, Vec3{{0., 0., 0.}});
+  std::vector<double> count(nc, 0.), far(nc, -1.);
+  std::vector<index> seed(nc, -1);
+  for(index v = 0; v < n; ++v) {
+    for(int k = 0; k < 3; ++k) centroid[comp[v]][k] += a.point[v][k];
+    count[comp[v]] += 1.;
+  }
+  for(index v = 0; v < n; ++v) {
+    const Vec3 d = a.point[v] - (1. / count[comp[v]]) * centroid[comp[v]];
+    if(dot(d, d) > far[comp[v]]) far[comp[v]] = dot(d, d), seed[comp[v]] = v;
+  }
+  std::vector<double> d0;
+  edge_dijkstra(a, seed, d0);
+  std::vector<index> order(n);
+  for(index v = 0; v < n; ++v) order[v] = v;
+  std::sort(order.begin(), order.end(), [&](index x, index y) { return d0[x] != d0[y] ? d0[x] < d0[y] : x < y; });
+  std::vector<double> cover(n, std::numeric_limits<double>::infinity());
+  std::vector<index> samples;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+  for(index s : order) {
+    if(cover[s] < spacing) continue;
+    samples.push_back(s);
+    cover[s] = 0.;
+    heap.emplace(0., s);
+    while(!heap.empty()) {
+      const Entry e = heap.top();
+      heap.pop();
+      if(e.first > cover[e.second]) continue;
+      for(const index* h = a.out_halfedges_begin(e.second); h != a.out_halfedges_end(e.second); ++h) {
+        const index u = a.target[*h];
+        if(a.is_virtual(u)) continue;
+        const double du = e.first + a.length[*h >> 1];
+        if(du < cover[u] && du < spacing) cover[u] = du, heap.emplace(du, u);
+      }
+    }
+  }
+  // Nearest sample: one multi-source Dijkstra carrying the source (ties: the
+  // lower position, i.e. the sample taken first).
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  nearest.assign(n, -1);
+  typedef std::tuple<double, index, index> Labelled; // distance, sample position, vertex
+  std::priority_queue<Labelled, std::vector<Labelled>, std::greater<Labelled> > queue;
+  for(index i = 0; i < index(samples.size()); ++i) queue.emplace(0., i, samples[i]);
+  while(!queue.empty()) {
+    const Labelled e = queue.top();
+    queue.pop();
+    const index v = std::get<2>(e);
+    if(nearest[v] != -1) continue;
+    nearest[v] = std::get<1>(e);
+    d[v] = std::get<0>(e);
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index u = a.target[*h];
+      if(a.is_virtual(u) || nearest[u] != -1) continue;
+      const double du = d[v] + a.length[*h >> 1];
+      if(du < d[u]) d[u] = du, queue.emplace(du, std::get<1>(e), u);
+      else if(du == d[u]) queue.emplace(du, std::get<1>(e), u);
+    }
+  }
+  return samples;
+}
+
+/// Mean length of the real edges of `t`.
+inline double mean_edge_length(const Mesh_arrays& a)
+{
+  double s = 0.;
+  std::size_t k = 0;
+  for(Mesh_arrays::index h = 0; h < a.number_of_halfedges(); h += 2)
+    if(!a.is_virtual(a.target[h]) && !a.is_virtual(a.target[h ^ 1])) s += a.length[h >> 1], ++k;
+  return k ? s / double(k) : 0.;
+}
+
 inline void check_tailor_radii(const std::vector<double>& radii, double reference_length)
 {
   if(radii.empty())
@@ -488,6 +579,9 @@ public:
   /// Default threshold on the scalar (max over radii) of "high curvature":
   /// 0.75 pi (135 degrees), see `doc/curvature_policies.md` for the evidence.
   static double default_threshold() { return 0.75 * internal::pi; }
+  /// Radii above this many mean edge lengths are measured on a sample of the
+  /// vertices (see `for_each_vertex`); 0 measures every vertex at every radius.
+  static double default_sampling() { return 4.; }
 
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Tailor_curvature(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
@@ -497,6 +591,7 @@ public:
     using parameters::get_parameter;
     relative_ = internal::to_radii(choose_parameter(get_parameter(np, internal_np::tailor_radii), default_radii()));
     threads_ = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
+    sampling_ = choose_parameter(get_parameter(np, internal_np::tailor_sampling), default_sampling());
     setup(choose_parameter(get_parameter(np, internal_np::reference_length), -1.));
   }
 
@@ -504,8 +599,8 @@ public:
   /// `reference_length <= 0` means the default one.
   Tailor_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                    const std::vector<double>& relative_radii = default_radii(), double reference_length = -1.,
-                   int number_of_threads = 1)
-    : Base(tm, std::move(arrays)), relative_(relative_radii), threads_(number_of_threads)
+                   int number_of_threads = 1, double sampling = default_sampling())
+    : Base(tm, std::move(arrays)), relative_(relative_radii), threads_(number_of_threads), sampling_(sampling)
   {
     setup(reference_length);
   }
@@ -560,26 +655,70 @@ public:
   double reference_length() const { return reference_; }
 
 private:
-  // Calls f(v, samples of v) for every vertex; with several threads, each
-  // has its own engine and owns interleaved blocks of vertices, and f writes
-  // disjoint slots, so the output does not depend on the number of threads.
+  // Runs `job(engine, i)` for i in [0, count) over the threads: each has its
+  // own engine and owns interleaved blocks of 256, so the output does not
+  // depend on the number of threads.
+  template <class Job>
+  void parallel(index count, bool count_curves, const Job& job) const
+  {
+    auto work = [&](index first_block, index stride) {
+      internal::Tailor_engine engine(this->arrays(), this->triangles(), normal_);
+      engine.count_curves(count_curves);
+      const index block = 256; // consecutive vertices are close: blocks keep the caches warm
+      for(index b = first_block * block; b < count; b += stride * block)
+        for(index i = b; i < std::min(count, b + block); ++i) job(engine, i);
+    };
+    const index threads = std::max<index>(1, std::min<index>(threads_, (count + 255) / 256));
+    internal::run_in_threads(int(threads), [&](int t, int stride) { work(index(t), index(stride)); });
+  }
+
+  // Calls f(v, samples of v) for every vertex.  A radius above `sampling`
+  // mean edge lengths is measured only on a geodesic sample of the vertices
+  // (spacing a third of the radius) and every vertex takes the measure of
+  // its nearest sample: the measure varies at the scale of the radius, and
+  // one query costs the faces in the ball, so measuring every vertex would
+  // cost n (R / h)^2, quadratic in n for a radius relative to the shape.
+  // Sampled, a radius costs O(n) queries' worth of faces in total.
   template <class F>
   void for_each_vertex(const F& f, bool count_curves) const
   {
     const index n = this->triangles().number_of_vertices;
-    auto work = [&](index first_block, index stride) {
-      internal::Tailor_engine engine(this->arrays(), this->triangles(), normal_);
-      engine.count_curves(count_curves);
-      std::vector<Tailor_sample> one(radii_.size());
-      const index block = 256; // consecutive vertices are close: blocks keep the caches warm
-      for(index b = first_block * block; b < n; b += stride * block)
-        for(index v = b; v < std::min(n, b + block); ++v) {
-          engine.sample(v, radii_, one.data());
-          f(v, one);
-        }
-    };
-    const index threads = std::max<index>(1, std::min<index>(threads_, (n + 255) / 256));
-    internal::run_in_threads(int(threads), [&](int t, int stride) { work(index(t), index(stride)); });
+    std::vector<double> exact;
+    std::vector<std::size_t> exact_slot, sampled_slot;
+    for(std::size_t k = 0; k < radii_.size(); ++k) {
+      if(sampling_ > 0. && radii_[k] > sampling_ * edge_length_) sampled_slot.push_back(k);
+      else exact_slot.push_back(k), exact.push_back(radii_[k]);
+    }
+    // Sampled radii: measure the samples, remember which sample each vertex takes.
+    std::vector<std::vector<Tailor_sample> > measured(sampled_slot.size());
+    std::vector<std::vector<index> > nearest(sampled_slot.size());
+    for(std::size_t j = 0; j < sampled_slot.size(); ++j) {
+      const double R = radii_[sampled_slot[j]];
+      const std::vector<index> samples = internal::geodesic_sample(this->arrays(), R / 3., nearest[j]);
+      measured[j].resize(samples.size());
+      const std::vector<double> one_radius(1, R);
+      parallel(index(samples.size()), count_curves, [&](internal::Tailor_engine& e, index i) {
+        e.sample(samples[i], one_radius, &measured[j][i]);
+      });
+    }
+    std::vector<Tailor_sample> all(radii_.size());
+    if(exact.empty()) {
+      for(index v = 0; v < n; ++v) {
+        for(std::size_t j = 0; j < sampled_slot.size(); ++j) all[sampled_slot[j]] = measured[j][nearest[j][v]];
+        f(v, all);
+      }
+      return;
+    }
+    // Exact radii at every vertex (in parallel), then f in vertex order.
+    std::vector<Tailor_sample> table(std::size_t(n) * exact.size());
+    parallel(n, count_curves, [&](internal::Tailor_engine& e, index v) {
+      e.sample(v, exact, &table[std::size_t(v) * exact.size()]);
+    });
+    for(index v = 0; v < n; ++v) {
+      for(std::size_t j = 0; j < exact_slot.size(); ++j) all[exact_slot[j]] = table[std::size_t(v) * exact.size() + j];
+      for(std::size_t j = 0; j < sampled_slot.size(); ++j) all[sampled_slot[j]] = measured[j][nearest[j][v]];
+      f(v, all);
+    }
   }
 
   void setup(double reference_length)
@@ -593,6 +732,7 @@ private:
     if(threads_ == 0) threads_ = int(std::max(1u, std::thread::hardware_concurrency()));
     radii_.clear();
     for(double r : relative_) radii_.push_back(r * reference_);
+    edge_length_ = internal::mean_edge_length(this->arrays());
     const internal::Vertex_geometry g = internal::vertex_geometry(this->arrays(), this->triangles());
     const std::vector<signed char> sign = internal::outward_signs(this->arrays(), this->triangles());
     normal_.resize(g.normal.size());
@@ -602,6 +742,8 @@ private:
   std::vector<double> relative_, radii_;
   double reference_ = 1.;
   int threads_ = 1;
+  double sampling_ = default_sampling();
+  double edge_length_ = 0.;
   std::vector<Vec3> normal_;
 };
 

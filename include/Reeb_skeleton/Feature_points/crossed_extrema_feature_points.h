@@ -20,6 +20,21 @@
 #include <vector>
 
 namespace Reeb_skeleton {
+
+/// \ingroup PkgReebSkeletonFeaturePoints
+/// Which local extrema of the two distance functions the crossed-extrema
+/// rule starts from (named parameter `extrema_rule`, program option
+/// `--extrema`; doc/shape_quality.md).
+enum class Extrema_rule {
+  /// Every vertex whose 1-ring neighbours are all higher or all lower (the
+  /// paper's rule, SPEC 1.2): every noise bump of the surface is one.
+  literal,
+  /// The extrema among those whose topological persistence is at least the
+  /// threshold `extrema_persistence` (default: epsilon), in the normalised
+  /// units of fg1, fg2 (default).
+  persistent
+};
+
 namespace internal {
 
 /// What the feature-point stage computes, per connected component `c`:
@@ -85,11 +100,88 @@ inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const
   return e;
 }
 
+/// Topological persistence of the maxima of `f` (0-dimensional persistence
+/// of the superlevel sets, elder rule), by union-find over the vertices in
+/// decreasing order of f (ties: lowest index first): a component is born at
+/// its maximum and dies when it meets an elder one at a saddle s, with
+/// persistence f(maximum) - f(s).  Per real vertex: the persistence of the
+/// maximum whose plateau (the vertices of its value connected to it when it
+/// is born) holds the vertex, +infinity for the highest maximum of each
+/// connected component, 0 for every other vertex.  O(n log n).
+inline std::vector<double> maximum_persistence(const Mesh_arrays& a, const std::vector<double>& f)
+{
+  typedef Mesh_arrays::index index;
+  const index n = a.number_of_real_vertices;
+  std::vector<index> order(n);
+  for(index v = 0; v < n; ++v) order[v] = v;
+  std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] > f[y] : x < y; });
+  std::vector<index> parent(n, -1), peak(n, -1), plateau(n, -1);
+  auto find = [&](index x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<double> persistence(n, 0.);
+  std::vector<index> roots;
+  for(index v : order) {
+    roots.clear();
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index u = a.target[*h];
+      if(a.is_virtual(u) || parent[u] == -1) continue;
+      const index r = find(u);
+      if(std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    if(roots.empty()) { // a new maximum
+      parent[v] = v, peak[v] = v, plateau[v] = v;
+      persistence[v] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    // The elder: the component of the highest peak (ties: lowest index).
+    index elder = roots[0];
+    for(index r : roots) {
+      const index p = peak[r], q = peak[elder];
+      if(f[p] > f[q] || (f[p] == f[q] && p < q)) elder = r;
+    }
+    for(index r : roots)
+      if(r != elder) {
+        persistence[peak[r]] = f[peak[r]] - f[v];
+        parent[r] = elder;
+      }
+    parent[v] = elder;
+    // v extends the plateau of its peak when it has the peak's value and joins no other component.
+    if(roots.size() == 1 && f[v] == f[peak[elder]]) plateau[v] = peak[elder];
+  }
+  std::vector<double> out(n, 0.);
+  for(index v = 0; v < n; ++v)
+    if(plateau[v] != -1) out[v] = persistence[plateau[v]];
+  return out;
+}
+
+/// The local extrema of `local_extrema()` whose persistence (as a maximum
+/// of f, or as a maximum of -f for a minimum) is at least `threshold`:
+/// a bump of the surface makes a maximum of a distance function that dies
+/// at a saddle only as far below it as the bump is high; a limb's tip rises
+/// by the limb's length above the saddle where the limb joins the body.
+inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, const std::vector<double>& f,
+                                                          double threshold)
+{
+  typedef Mesh_arrays::index index;
+  const std::vector<double> up = maximum_persistence(a, f);
+  std::vector<double> minus(f.size());
+  for(std::size_t i = 0; i < f.size(); ++i) minus[i] = -f[i];
+  const std::vector<double> down = maximum_persistence(a, minus);
+  std::vector<index> e;
+  for(index v : local_extrema(a, f))
+    if(up[v] >= threshold || down[v] >= threshold) e.push_back(v);
+  return e;
+}
+
 /// SPEC section 1 steps 1-2 on indices.  `dist` is a `VertexDistancePolicy`.
 template <class Distance>
 Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
                                            Mesh_arrays::index nc, const Distance& dist,
-                                           double epsilon, int diameter_iterations)
+                                           double epsilon, int diameter_iterations,
+                                           Extrema_rule rule = Extrema_rule::persistent,
+                                           double persistence = -1.)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
@@ -173,8 +265,11 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
     r.fg1[v] = max1[comp[v]] > 0. ? da[v] / max1[comp[v]] : 0.;
     r.fg2[v] = max2[comp[v]] > 0. ? db[v] / max2[comp[v]] : 0.;
   }
-  const std::vector<index> e1 = local_extrema(a, r.fg1);
-  const std::vector<index> e2 = local_extrema(a, r.fg2);
+  if(persistence < 0.) persistence = epsilon;
+  const std::vector<index> e1 = rule == Extrema_rule::literal ? local_extrema(a, r.fg1)
+                                                              : persistent_extrema(a, r.fg1, persistence);
+  const std::vector<index> e2 = rule == Extrema_rule::literal ? local_extrema(a, r.fg2)
+                                                              : persistent_extrema(a, r.fg2, persistence);
 
   // Normalised geodesic distance: divided by the component's diameter.  One
   // bounded query finds which e1 have an e2 within epsilon.
@@ -188,18 +283,50 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
 
   // 3. Greedy acceptance by decreasing fg2, ties by index (SPEC resolution):
   //    a candidate is rejected when an accepted point lies within epsilon.
+  //    Components do not interact, so each round accepts, in every component
+  //    at once, its first candidate not yet decided, and one multi-source
+  //    bounded query from all of them blocks what they cover: the rounds are
+  //    as many as the most points a component accepts, not as many as all
+  //    the points (100k small components: 2 rounds, not 200k queries).
   std::sort(candidates.begin(), candidates.end(), [&](index x, index y) {
     return r.fg2[x] != r.fg2[y] ? r.fg2[x] > r.fg2[y] : x < y;
   });
-  std::vector<char> blocked(n, 0);
-  std::vector<double> around;
-  for(index v : candidates) {
-    if(blocked[v]) continue;
-    r.points.push_back(v);
-    const double rv = epsilon * r.diameter[comp[v]];
-    dist(std::vector<index>(1, v), around, rv);
-    for(index u : candidates)
-      if(around[u] < rv) blocked[u] = 1;
+  {
+    std::vector<std::vector<index> > of(nc); // candidates per component, in acceptance order
+    for(index v : candidates) of[comp[v]].push_back(v);
+    std::vector<std::size_t> next(nc, 0);
+    std::vector<char> blocked(n, 0);
+    std::vector<double> around;
+    std::vector<index> accepted_now, active;
+    for(index c = 0; c < nc; ++c)
+      if(!of[c].empty()) active.push_back(c);
+    while(!active.empty()) {
+      accepted_now.clear();
+      double round_radius = 0.;
+      for(index c : active) {
+        while(next[c] < of[c].size() && blocked[of[c][next[c]]]) ++next[c];
+        if(next[c] == of[c].size()) continue;
+        accepted_now.push_back(of[c][next[c]++]);
+        round_radius = std::max(round_radius, epsilon * r.diameter[c]);
+      }
+      if(accepted_now.empty()) break;
+      r.points.insert(r.points.end(), accepted_now.begin(), accepted_now.end());
+      dist(accepted_now, around, round_radius);
+      std::vector<index> still;
+      for(index c : active) {
+        const double rc = epsilon * r.diameter[c];
+        for(std::size_t i = next[c]; i < of[c].size(); ++i)
+          if(around[of[c][i]] < rc) blocked[of[c][i]] = 1;
+        if(next[c] < of[c].size()) still.push_back(c);
+      }
+      active.swap(still);
+    }
+    // Acceptance order within each component is kept; across components the
+    // points come round by round: put them back in the order of the
+    // sequential rule (by decreasing fg2, ties by index).
+    std::sort(r.points.begin(), r.points.end(), [&](index x, index y) {
+      return r.fg2[x] != r.fg2[y] ? r.fg2[x] > r.fg2[y] : x < y;
+    });
   }
 
   // A component always gets its diameter end points if nothing else.
@@ -222,6 +349,16 @@ inline void check_epsilon(double epsilon)
   }
 }
 
+/// A persistence threshold in [0, 1] (the normalised units of fg1, fg2); < 0: epsilon.
+inline void check_persistence(double persistence)
+{
+  if(!(persistence <= 1.) || (persistence < 0. && persistence != -1.)) {
+    std::ostringstream os;
+    os << "extrema_persistence must lie in [0, 1], got " << persistence;
+    throw Bad_input(Input_problem::invalid_parameter, os.str());
+  }
+}
+
 inline void check_diameter_iterations(int iterations)
 {
   if(iterations < 0)
@@ -240,7 +377,11 @@ inline void check_diameter_iterations(int iterations)
 ///
 /// Named parameters: `distance_policy` (a `VertexDistancePolicy` bound to
 /// `tm`; default `Edge_dijkstra_distance`), `epsilon` (default 0.05),
-/// `diameter_iterations` (rounds of double sweeps and probes, default 8), `vertex_point_map`.
+/// `diameter_iterations` (rounds of double sweeps and probes, default 8),
+/// `extrema_rule` (`Extrema_rule::persistent`, default, or `literal`, the
+/// paper's 1-ring extrema), `extrema_persistence` (the persistence a
+/// persistent extremum needs, in [0, 1], as a fraction of the largest
+/// distance; default `epsilon`), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
 OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIterator out,
@@ -250,13 +391,16 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   using parameters::get_parameter;
   const double epsilon = choose_parameter(get_parameter(np, internal_np::epsilon), 0.05);
   const int iterations = choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8);
+  const Extrema_rule rule = choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent);
+  const double persistence = choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.);
   internal::check_epsilon(epsilon);
   internal::check_diameter_iterations(iterations);
+  internal::check_persistence(persistence);
   check_input(tm, np);
   const Indexed_mesh<TriangleMesh> mesh(tm, np);
   const internal::Crossed_extrema r = internal::with_distance(mesh, np, [&](const auto& dist) {
     return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
-                                                dist, epsilon, iterations);
+                                                dist, epsilon, iterations, rule, persistence);
   });
   for(auto v : r.points) *out++ = mesh.vertex(v);
   return out;

@@ -29,31 +29,42 @@ namespace Reeb_skeleton {
 /// \ingroup PkgReebSkeletonFeaturePoints
 /// Tierny et al.'s crossed extrema of the distances from the two ends of the
 /// geodesic diameter (`crossed_extrema_feature_points()`), measured with the
-/// method's distance policy.
+/// method's distance policy.  `rule` chooses the extrema the rule starts
+/// from: `Extrema_rule::persistent` (default) keeps those of topological
+/// persistence at least `persistence` (a fraction of the largest distance;
+/// negative: `epsilon`), `Extrema_rule::literal` every 1-ring extremum as
+/// in the paper (doc/shape_quality.md).
 class Crossed_extrema_features
 {
 public:
-  explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8)
-    : epsilon_(epsilon), iterations_(diameter_iterations)
+  explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8,
+                                    Extrema_rule rule = Extrema_rule::persistent, double persistence = -1.)
+    : epsilon_(epsilon), iterations_(diameter_iterations), rule_(rule), persistence_(persistence)
   {
     internal::check_epsilon(epsilon);
     internal::check_diameter_iterations(diameter_iterations);
+    internal::check_persistence(persistence);
   }
 
   template <class TriangleMesh, class Distance>
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance& distance) const
   {
     return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
-                                                distance, epsilon_, iterations_)
+                                                distance, epsilon_, iterations_, rule_, persistence_)
       .points;
   }
 
   double epsilon() const { return epsilon_; }
   int diameter_iterations() const { return iterations_; }
+  Extrema_rule extrema_rule() const { return rule_; }
+  /// The persistence threshold in effect.
+  double extrema_persistence() const { return persistence_ < 0. ? epsilon_ : persistence_; }
 
 private:
   double epsilon_;
   int iterations_;
+  Extrema_rule rule_;
+  double persistence_;
 };
 
 /// \ingroup PkgReebSkeletonFeaturePoints

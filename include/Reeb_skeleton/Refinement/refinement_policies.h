@@ -123,11 +123,7 @@ public:
   }
 
 private:
-  static void check(const Constriction_options& o)
-  {
-    if(o.cutoff < 1)
-      throw Bad_input(Input_problem::invalid_parameter, "cutoff_frequency must be >= 1, got 0");
-  }
+  static void check(const Constriction_options& o) { internal::check_constriction_options(o); }
 
   Constriction_options options_;
   const Policy_type* policy_;

@@ -46,17 +46,20 @@ decltype(auto) with_refinement(const NamedParameters& np, bool refine_by_default
                                "give the options to the refinement policy");
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, refinement_policy_t, curvature_policy_t,
                                "give the curvature policy to the refinement policy");
+  static_assert(!(has_parameter<NamedParameters, internal_np::refinement_policy_t>() &&
+                  has_constriction_parameter<NamedParameters>()),
+                "the constriction_ parameters are ignored with a refinement_policy: give the options to it");
   if constexpr(has_parameter<NamedParameters, internal_np::refinement_policy_t>()) {
     return f(parameters::get_parameter_reference(np, internal_np::refinement_policy));
   } else {
     const bool refine = choose_parameter(get_parameter(np, internal_np::refine_constrictions), refine_by_default);
     if(!refine && (has_parameter<NamedParameters, internal_np::cutoff_frequency_t>() ||
-                   has_parameter<NamedParameters, internal_np::curvature_policy_t>()))
+                   has_parameter<NamedParameters, internal_np::curvature_policy_t>() ||
+                   has_constriction_parameter<NamedParameters>()))
       throw Bad_input(Input_problem::invalid_parameter,
-                      "cutoff_frequency and curvature_policy are used by the constriction refinement only, "
-                      "which is off (refine_constrictions(false))");
-    Constriction_options options;
-    options.cutoff = choose_parameter(get_parameter(np, internal_np::cutoff_frequency), options.cutoff);
+                      "cutoff_frequency, curvature_policy and the constriction_ parameters are used by the "
+                      "constriction refinement only, which is off (refine_constrictions(false))");
+    const Constriction_options options = constriction_options_from(np);
     if constexpr(has_parameter<NamedParameters, internal_np::curvature_policy_t>()) {
       auto&& curvature = parameters::get_parameter_reference(np, internal_np::curvature_policy);
       typedef std::remove_cv_t<std::remove_reference_t<decltype(curvature)> > Curvature;

@@ -36,6 +36,7 @@ struct Index_constriction
   double filtered = 0.;                   ///< filtered concavity at the constriction
   Mesh_arrays::index before = -1, after = -1; ///< the parts it separates (after refinement)
   std::vector<Mesh_arrays::index> loop;   ///< the contour's vertex loop
+  double narrowing = 0.;                  ///< 1 - radius / the widest radius on its narrower side
 };
 
 /// Concavity curves: per node, the closed contours in sweep order and
@@ -114,6 +115,37 @@ inline double mean_squared_radius(const Mesh_arrays& a, const std::vector<Mesh_a
   return s / double(loop.size());
 }
 
+/// Radius of a vertex loop: the root mean square distance of its vertices to their centroid.
+inline double loop_radius(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& loop)
+{
+  if(loop.size() < 3) return 0.;
+  Vec3 c = {{0., 0., 0.}};
+  for(Mesh_arrays::index v : loop)
+    for(int k = 0; k < 3; ++k) c[k] += a.point[v][k];
+  for(int k = 0; k < 3; ++k) c[k] /= double(loop.size());
+  return std::sqrt(mean_squared_radius(a, loop, c));
+}
+
+/// How much narrower the contour at position t of curve c is than the widest
+/// contours on each side of it within the node: 1 - r / min(max left, max
+/// right), with the radii of up to `samples` contours spread over the curve
+/// (both ends and t included).  Not narrower than one side: <= 0.
+inline double narrowing(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank, const Region_graph& g,
+                        const Index_concavity_curve& c, std::size_t t, double r_hint, std::size_t samples)
+{
+  (void)r_hint;
+  const std::size_t m = c.records.size();
+  auto radius_at = [&](std::size_t i) { return loop_radius(a, contour_loop(a, rank, g.contours[c.records[i]].vertex)); };
+  const double r = radius_at(t);
+  double left = 0., right = 0.;
+  const std::size_t step = std::max<std::size_t>(1, m / std::max<std::size_t>(samples, 2));
+  for(std::size_t i = 0; i < m; i += step) (i < t ? left : right) = std::max(i < t ? left : right, radius_at(i));
+  left = std::max(left, radius_at(0));
+  right = std::max(right, radius_at(m - 1));
+  const double side = std::min(left, right);
+  return side > 0. ? 1. - r / side : 0.;
+}
+
 /// Finds the constrictions of every node and subdivides the nodes at them.
 /// `g` is rewritten into the enhanced skeleton (parts); `curves` receives
 /// the concavity curves of the nodes of the dual Reeb graph.
@@ -147,9 +179,16 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
         pos_of_record.push_back(p);
       }
     }
+    std::vector<Index_constriction> found;
     for(std::size_t t : strong_minima(c.filtered, opt.min_depth, opt.min_prominence)) {
       const std::size_t p = pos_of_record[t];
-      if(p < last + min_part || p + min_part > n) continue; // parts would be too small
+      if(opt.rule == Constriction_rule::concavity && p < last + min_part) continue; // greedy spacing
+      // Parts would be too small.  With `narrowing`, a cut may come close to
+      // a node's end (a neck just after a junction, a fingertip's last
+      // joint): the narrowing test, not the part's share of the node, tells
+      // it from noise there.
+      const std::size_t end_part = opt.rule == Constriction_rule::narrowing ? opt.min_part_vertices : min_part;
+      if(p < end_part || p + end_part > n) continue;
       Index_constriction k;
       k.node = c.node;
       k.record = c.records[t];
@@ -158,9 +197,35 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
       k.loop = contour_loop(a, rank, g.contours[k.record].vertex);
       const double r2 = mean_squared_radius(a, k.loop, g.contours[k.record].centroid);
       if(-k.filtered * r2 < opt.min_scaled_depth) continue; // too shallow for its width
-      of_node[c.node].push_back(all.size());
-      all.push_back(std::move(k));
-      last = p;
+      if(opt.rule == Constriction_rule::concavity) {
+        of_node[c.node].push_back(all.size());
+        all.push_back(std::move(k));
+        last = p;
+        continue;
+      }
+      k.narrowing = narrowing(a, rank, g, c, t, std::sqrt(r2), opt.width_samples);
+      if(k.narrowing < opt.min_narrowing) continue;
+      found.push_back(std::move(k));
+    }
+    if(opt.rule == Constriction_rule::narrowing) {
+      // The narrowest first; a minimum is taken when it leaves parts of at
+      // least min_part vertices to every constriction already taken.
+      std::stable_sort(found.begin(), found.end(), [](const Index_constriction& x, const Index_constriction& y) {
+        return x.narrowing > y.narrowing;
+      });
+      std::vector<std::size_t> taken;
+      for(Index_constriction& k : found) {
+        bool ok = true;
+        for(std::size_t q : taken) ok = ok && (k.position >= q + min_part || q >= k.position + min_part);
+        if(!ok) continue;
+        taken.push_back(k.position);
+        all.push_back(std::move(k));
+      }
+      // of_node in increasing position
+      std::vector<std::size_t> mine;
+      for(std::size_t i = all.size() - taken.size(); i < all.size(); ++i) mine.push_back(i);
+      std::sort(mine.begin(), mine.end(), [&](std::size_t x, std::size_t y) { return all[x].position < all[y].position; });
+      of_node[c.node] = mine;
     }
   }
 

@@ -157,7 +157,7 @@ private:
     const Mesh_arrays& a = e.arrays();
     for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
       if(a.is_virtual(a.target[*h])) {
-        Graph_node_data& d = g_.nodes[n];
+        Region_node& d = g_.nodes[n];
         d.entry = a.point[a.target[*h]];
         d.f_min = d.f_max = e.function()[v];
         return;

@@ -529,12 +529,12 @@ private:
     for(bool changed = true; changed;) {
       changed = false;
       for(const auto& arc : g.arcs) {
-        Graph_node_data& x = g.nodes[arc.first];
-        Graph_node_data& y = g.nodes[arc.second];
+        Region_node& x = g.nodes[arc.first];
+        Region_node& y = g.nodes[arc.second];
         const bool fx = x.f_min <= x.f_max, fy = y.f_min <= y.f_max;
         if(fx != fy) {
-          Graph_node_data& to = fx ? y : x;
-          const Graph_node_data& from = fx ? x : y;
+          Region_node& to = fx ? y : x;
+          const Region_node& from = fx ? x : y;
           to.f_min = to.f_max = from.f_max;
           changed = true;
         }
