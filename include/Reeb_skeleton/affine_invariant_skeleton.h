@@ -86,12 +86,16 @@ make_fixed_feature_points(const VertexRange& points)
 /// `Ring_distance`, each replaceable by a named parameter.
 ///
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{feature_region_rule} \cgalParamDescription{`Feature_region_rule::scale_discs` (the
+///     high-curvature caps of each radius, united) or `components` (components of the largest angle over the
+///     radii above the threshold, as in the paper)} \cgalParamDefault{`Feature_region_rule::scale_discs`} \cgalParamNEnd
 ///   \cgalParamNBegin{tailor_radii} \cgalParamDescription{radii of the Tailor curvature, fractions of the mesh's
-///     reference length} \cgalParamDefault{`Tailor_curvature::default_radii()`, {0.01, 0.02, 0.04}} \cgalParamNEnd
+///     reference length} \cgalParamDefault{{0.06, 0.09, 0.12} with `scale_discs`,
+///     `Tailor_curvature::default_radii()` {0.01, 0.02, 0.04} with `components`} \cgalParamNEnd
 ///   \cgalParamNBegin{curvature_threshold} \cgalParamDescription{a vertex is of high curvature when its Tailor
 ///     angle exceeds it at one radius at least} \cgalParamDefault{0.75 pi} \cgalParamNEnd
 ///   \cgalParamNBegin{feature_point_policy} \cgalParamDescription{a `FeaturePointPolicy` instead of the curvature
-///     regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`); excludes the two above} \cgalParamNEnd
+///     regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`); excludes the three above} \cgalParamNEnd
 ///   \cgalParamNBegin{distance_policy} \cgalParamDescription{a `VertexDistancePolicy` bound to `tm`; it orders
 ///     the expansion} \cgalParamDefault{`Ring_distance<TriangleMesh>`} \cgalParamNEnd
 ///   \cgalParamNBegin{graph_builder} \cgalParamDescription{a `GraphBuilderPolicy` (`Contour_graph()` gives Tierny's
@@ -114,6 +118,8 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
                                "give the radii to the feature-point policy");
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, curvature_threshold_t,
                                "give the threshold to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, feature_region_rule_t,
+                               "give the region rule to the feature-point policy");
   static_assert(!internal::has_parameter<NamedParameters, internal_np::epsilon_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::diameter_iterations_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::extrema_rule_t>() &&
@@ -134,7 +140,10 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
       if(!std::isfinite(*threshold))
         throw Bad_input(Input_problem::invalid_parameter, "curvature_threshold must be finite");
     }
-    return Curvature_region_features<>(radii, threshold);
+    return Curvature_region_features<>(
+      radii, threshold,
+      parameters::choose_parameter(parameters::get_parameter(np, internal_np::feature_region_rule),
+                                   Feature_region_rule::scale_discs));
   };
   return internal::compose_method<Ring_distance>(tm, tailor, Ring_expansion_graph(), false, np);
 }

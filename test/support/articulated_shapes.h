@@ -556,11 +556,13 @@ inline std::vector<Vec> spread_directions(Dice& dice, std::size_t k, double min_
 // Families
 // ---------------------------------------------------------------------------
 
-inline Shape_model star(std::uint32_t seed)
+/// A star with `k` arms (k = 0: 3 to 8, drawn from the seed).
+inline Shape_model star(std::uint32_t seed, std::size_t arms = 0)
 {
   Dice dice(seed);
   Model_builder b("star", seed);
-  const std::size_t k = 3 + dice.below(6);
+  const std::size_t drawn = 3 + dice.below(6);
+  const std::size_t k = arms ? arms : drawn;
   Ellipsoid body;
   body.e = dice.frame();
   body.a = {{1., dice.uniform(0.78, 1.), dice.uniform(0.78, 1.)}};

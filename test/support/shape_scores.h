@@ -151,6 +151,36 @@ Part_connectivity part_connectivity(const Soup& s, const std::vector<Label>& fac
   return r;
 }
 
+/// The same for a vertex labelling: components of the soup's edges whose
+/// two ends carry the same label.
+template <class Label>
+Part_connectivity vertex_part_connectivity(const Soup& s, const std::vector<Label>& vertex_label)
+{
+  const std::size_t n = s.points.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(const Triangle& t : s.triangles)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t a = t[i], b = t[(i + 1) % 3];
+      if(vertex_label[a] == vertex_label[b]) parent[find(a)] = find(b);
+    }
+  std::map<Label, std::map<std::size_t, std::size_t> > sizes;
+  for(std::size_t v = 0; v < n; ++v) ++sizes[vertex_label[v]][find(v)];
+  Part_connectivity r;
+  r.faces = n, r.labels = sizes.size();
+  for(const auto& l : sizes) {
+    std::size_t total = 0, largest = 0;
+    for(const auto& c : l.second) total += c.second, largest = std::max(largest, c.second);
+    if(l.second.size() > 1) ++r.split_labels;
+    r.stray_faces += total - largest;
+  }
+  return r;
+}
+
 } // namespace testing
 } // namespace Reeb_skeleton
 

@@ -11,6 +11,7 @@
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/Indexed_mesh.h>
 #include <Reeb_skeleton/check_input.h>
+#include <Reeb_skeleton/Refinement/internal/smooth_over_rings.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -121,6 +122,94 @@ inline Curvature_regions curvature_regions(const Mesh_arrays& a, const std::vect
   for(index v = 0; v < n; ++v)
     if(r.region[v] != -1) r.region[v] = new_id[r.region[v]];
   return r;
+}
+
+/// The vertices of `high` joined by real edges into components; `id[v]` is
+/// the component of a high vertex (-1 elsewhere), returns their members.
+inline std::vector<std::vector<Index> > high_components(const Mesh_arrays& a, const std::vector<char>& high,
+                                                        bool value, std::vector<Index>& id)
+{
+  const Index n = a.number_of_real_vertices;
+  id.assign(std::size_t(n), -1);
+  std::vector<std::vector<Index> > members;
+  std::vector<Index> stack;
+  for(Index s = 0; s < n; ++s) {
+    if(bool(high[std::size_t(s)]) != value || id[std::size_t(s)] != -1) continue;
+    const Index c = Index(members.size());
+    members.emplace_back();
+    id[std::size_t(s)] = c;
+    stack.assign(1, s);
+    while(!stack.empty()) {
+      const Index v = stack.back();
+      stack.pop_back();
+      members.back().push_back(v);
+      for(const Index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+        const Index u = a.target[*h];
+        if(a.is_virtual(u) || bool(high[std::size_t(u)]) != value || id[std::size_t(u)] != -1) continue;
+        id[std::size_t(u)] = c;
+        stack.push_back(u);
+      }
+    }
+  }
+  return members;
+}
+
+/// Mortara and Patane's feature regions at the shape's scale (the
+/// `Feature_region_rule::scale_discs` rule, doc/shape_quality.md): per radius
+/// R of `theta` (Tailor angles `theta[r][v]`), the vertices whose angle,
+/// averaged twice over their 1-ring, exceeds `threshold`; holes in them
+/// smaller than a disc of radius R / 3 are filled; the components that are
+/// topological discs (Euler characteristic 1 of the faces they span) and
+/// larger than a disc of radius R / 6 are kept.  A protrusion seen at a
+/// radius larger than its thickness is such a cap; the body seen at a
+/// radius near its own size is a sphere with a hole per limb, a ridge or a
+/// ring (a torus' rim) is not a cap either.  The result: the vertices kept
+/// at one radius or more (1), the others (0).
+inline std::vector<char> scale_disc_regions(const Mesh_arrays& a, const Triangle_arrays& t,
+                                            const std::vector<std::vector<double> >& theta,
+                                            const std::vector<double>& radii, double threshold)
+{
+  const Index n = a.number_of_real_vertices;
+  double area = 0.;
+  for(Index f = 0; f < t.number_of_faces(); ++f) {
+    const Vec3& p = a.point[std::size_t(t.vertex[std::size_t(f)][0])];
+    area += 0.5 * norm(cross(a.point[std::size_t(t.vertex[std::size_t(f)][1])] - p,
+                             a.point[std::size_t(t.vertex[std::size_t(f)][2])] - p));
+  }
+  const double vertex_area = n > 0 ? area / double(n) : 1.;
+  const std::size_t size = std::size_t(n);
+  std::vector<char> out(size, 0), high(size, 0);
+  std::vector<double> x;
+  std::vector<Index> id, hole_id;
+  for(std::size_t r = 0; r < theta.size(); ++r) {
+    x = theta[r];
+    smooth_over_rings(a, x, 2);
+    for(Index v = 0; v < n; ++v) high[std::size_t(v)] = x[std::size_t(v)] > threshold;
+    const double R = radii[r];
+    const double hole_vertices = pi * (R / 3.) * (R / 3.) / vertex_area;
+    const double min_vertices = pi * (R / 6.) * (R / 6.) / vertex_area;
+    for(const std::vector<Index>& hole : high_components(a, high, false, hole_id))
+      if(double(hole.size()) < hole_vertices)
+        for(Index v : hole) high[std::size_t(v)] = 1;
+    const std::vector<std::vector<Index> > regions = high_components(a, high, true, id);
+    // Euler characteristic of the complex each region spans: V - E + F.
+    std::vector<long> chi(regions.size(), 0);
+    for(std::size_t c = 0; c < regions.size(); ++c) chi[c] = long(regions[c].size());
+    for(Index h = 0; h < a.number_of_halfedges(); h += 2) {
+      const Index u = a.target[std::size_t(h)], w = a.target[std::size_t(h ^ 1)];
+      if(a.is_virtual(u) || a.is_virtual(w)) continue;
+      if(id[std::size_t(u)] != -1 && id[std::size_t(u)] == id[std::size_t(w)]) --chi[std::size_t(id[std::size_t(u)])];
+    }
+    for(Index f = 0; f < t.number_of_faces(); ++f) {
+      const auto& fv = t.vertex[std::size_t(f)];
+      const Index c = id[std::size_t(fv[0])];
+      if(c != -1 && id[std::size_t(fv[1])] == c && id[std::size_t(fv[2])] == c) ++chi[std::size_t(c)];
+    }
+    for(std::size_t c = 0; c < regions.size(); ++c)
+      if(chi[c] == 1 && double(regions[c].size()) >= min_vertices)
+        for(Index v : regions[c]) out[std::size_t(v)] = 1;
+  }
+  return out;
 }
 
 template <class P, class = void>

@@ -68,12 +68,27 @@ private:
 };
 
 /// \ingroup PkgReebSkeletonFeaturePoints
+/// How `Curvature_region_features` with Tailor's curvature forms its regions
+/// (named parameter `feature_region_rule`, program option `--regions`).
+enum class Feature_region_rule {
+  /// Connected components of the vertices whose largest Tailor angle over
+  /// the radii exceeds the threshold (Mortara and Patane as written, SPEC
+  /// 2.2), default radii `Tailor_curvature::default_radii()`.
+  components,
+  /// Per radius, the high-curvature components that are topological discs
+  /// (caps), united over the radii (`internal::scale_disc_regions`), default
+  /// radii `Curvature_region_features<>::default_disc_radii()` (default).
+  scale_discs
+};
+
+/// \ingroup PkgReebSkeletonFeaturePoints
 /// Mortara and Patane's high-curvature regions (`curvature_feature_points()`):
-/// one representative per connected region of vertices whose curvature
-/// exceeds a threshold.  With `CurvaturePolicy = void` the curvature is
-/// Tailor's, built on the method's mesh; otherwise it is the given
-/// `VertexCurvaturePolicy`, bound to the same mesh.  The method's distance
-/// policy is not used.
+/// one representative per connected region of high curvature.  With
+/// `CurvaturePolicy = void` the curvature is Tailor's, built on the method's
+/// mesh, and the regions follow `Feature_region_rule`; otherwise the
+/// regions are the components of the given `VertexCurvaturePolicy` (bound to
+/// the same mesh) above a threshold.  The method's distance policy is not
+/// used.
 template <class CurvaturePolicy = void>
 class Curvature_region_features
 {
@@ -83,22 +98,30 @@ class Curvature_region_features
   typedef const Policy_type* Policy_pointer;
 
 public:
+  /// Radii of the `scale_discs` rule, relative to the reference length of
+  /// `Tailor_curvature`: {0.06, 0.09, 0.12}, about the thickness of the
+  /// limbs of articulated shapes (doc/shape_quality.md).
+  static std::vector<double> default_disc_radii() { return {0.06, 0.09, 0.12}; }
+
   /// Tailor curvature at `relative_radii` (fractions of the mesh's reference
-  /// length; default `Tailor_curvature::default_radii()`), regions above
-  /// `threshold` (default `Tailor_curvature::default_threshold()`, 0.75 pi).
+  /// length; empty: the rule's default), regions above `threshold` (default
+  /// `Tailor_curvature::default_threshold()`, 0.75 pi), formed by `rule`.
   explicit Curvature_region_features(std::vector<double> relative_radii = {},
-                                     std::optional<double> threshold = std::nullopt)
-    : radii_(std::move(relative_radii)), threshold_(threshold), policy_(nullptr)
+                                     std::optional<double> threshold = std::nullopt,
+                                     Feature_region_rule rule = Feature_region_rule::scale_discs)
+    : radii_(std::move(relative_radii)), threshold_(threshold), rule_(rule), policy_(nullptr)
   {
     static_assert(std::is_void<CurvaturePolicy>::value, "give the curvature policy and a threshold");
   }
 
   /// Regions where `policy` (kept by reference) exceeds `threshold`.
   Curvature_region_features(const Policy_type& policy, double threshold)
-    : threshold_(threshold), policy_(&policy)
+    : threshold_(threshold), rule_(Feature_region_rule::components), policy_(&policy)
   {
     static_assert(!std::is_void<CurvaturePolicy>::value, "give a radius set and a threshold");
   }
+
+  Feature_region_rule rule() const { return rule_; }
 
   template <class TriangleMesh, class Distance>
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance&) const
@@ -107,10 +130,20 @@ public:
     double threshold;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       typedef Tailor_curvature<TriangleMesh> Tailor;
+      threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
+      if(rule_ == Feature_region_rule::scale_discs) {
+        const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? default_disc_radii() : radii_, -1.,
+                            1);
+        std::vector<std::vector<double> > theta;
+        tailor.angles(theta);
+        const std::vector<char> high =
+          internal::scale_disc_regions(mesh.arrays(), tailor.triangles(), theta, tailor.radii(), threshold);
+        k.assign(high.begin(), high.end());
+        return internal::curvature_regions(mesh.arrays(), k, 0.5).representative;
+      }
       const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? Tailor::default_radii() : radii_,
                           -1., 1);
       k = internal::checked_curvature(mesh, tailor);
-      threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
     } else {
       k = internal::checked_curvature(mesh, *policy_);
       threshold = *threshold_;
@@ -121,6 +154,7 @@ public:
 private:
   std::vector<double> radii_;
   std::optional<double> threshold_;
+  Feature_region_rule rule_;
   Policy_pointer policy_;
 };
 

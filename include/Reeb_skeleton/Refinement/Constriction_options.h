@@ -57,16 +57,24 @@ struct Constriction_options
   /// scale-free but always find minima, also in the rounding noise of K
   /// along a cylinder (|K r^2| ~ 0.01) or a coarse tube (0.07 - 0.21 on the
   /// plier and octopus of the segmentation benchmark).
-  double min_scaled_depth = 0.25;
+  double min_scaled_depth = 0.1;
   Constriction_rule rule = Constriction_rule::narrowing;
   /// With `Constriction_rule::narrowing`: the contour's radius (root mean
   /// square distance of its vertices to their centroid) is at most
   /// (1 - min_narrowing) times the widest contour on each side of it within
   /// its node, in [0, 1).
-  double min_narrowing = 0.1;
+  double min_narrowing = 0.12;
   /// With `Constriction_rule::narrowing`: contours sampled along a node to
   /// find the widest on each side, >= 2.
   std::size_t width_samples = 48;
+  /// Passes of 1-ring averaging applied to the vertex curvature before it is
+  /// averaged along the contours (0: the curvature as the policy gives it,
+  /// as in the paper; with the default Gaussian curvature, the angle defects
+  /// and the mixed areas are averaged and divided).  On a noisy surface the discrete Gaussian curvature
+  /// of a vertex is dominated by the noise (its angle defect grows with the
+  /// noise over the edge length), and the contour means that O = min(mean K,
+  /// 0) keeps are negative everywhere, hiding the necks.
+  std::size_t curvature_smoothing = 4;
 };
 
 namespace internal {
@@ -103,7 +111,8 @@ constexpr bool has_constriction_parameter()
          has_parameter<NP, internal_np::constriction_min_samples_t>() ||
          has_parameter<NP, internal_np::constriction_min_scaled_depth_t>() ||
          has_parameter<NP, internal_np::constriction_min_narrowing_t>() ||
-         has_parameter<NP, internal_np::constriction_width_samples_t>();
+         has_parameter<NP, internal_np::constriction_width_samples_t>() ||
+         has_parameter<NP, internal_np::constriction_curvature_smoothing_t>();
 }
 
 /// `options` with every field that `np` names replaced.
@@ -125,6 +134,8 @@ Constriction_options constriction_options_from(const NamedParameters& np, Constr
   o.rule = choose_parameter(get_parameter(np, internal_np::constriction_rule), o.rule);
   o.min_narrowing = choose_parameter(get_parameter(np, internal_np::constriction_min_narrowing), o.min_narrowing);
   o.width_samples = choose_parameter(get_parameter(np, internal_np::constriction_width_samples), o.width_samples);
+  o.curvature_smoothing =
+    choose_parameter(get_parameter(np, internal_np::constriction_curvature_smoothing), o.curvature_smoothing);
   check_constriction_options(o);
   return o;
 }

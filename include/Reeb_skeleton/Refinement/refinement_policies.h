@@ -79,12 +79,27 @@ public:
   {
     Sweep_request r;
     r.record_contours = true;
+    const std::size_t passes = options_.curvature_smoothing;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       // The mesh's arrays were built from the same vertex point map: reuse them.
-      r.contour_scalar = internal::checked_curvature(
-        mesh, Gaussian_curvature<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()));
+      const Gaussian_curvature<TriangleMesh> gaussian(mesh.mesh(), mesh.shared_arrays());
+      if(passes == 0) {
+        r.contour_scalar = internal::checked_curvature(mesh, gaussian);
+      } else {
+        // Smooth the angle defects and the mixed areas with the same
+        // operator and divide: the ratio of two local integrals, so that by
+        // Gauss-Bonnet the noise cancels (a mean of the density K itself is
+        // biased: its noise is skewed towards the peaks).
+        std::vector<double> defect = gaussian.angle_defect_values(), area = gaussian.mixed_area_values();
+        internal::smooth_over_rings(mesh.arrays(), defect, passes);
+        internal::smooth_over_rings(mesh.arrays(), area, passes);
+        r.contour_scalar.resize(defect.size());
+        for(std::size_t v = 0; v < defect.size(); ++v) r.contour_scalar[v] = area[v] > 0. ? defect[v] / area[v] : 0.;
+      }
     } else {
       r.contour_scalar = internal::checked_curvature(mesh, *policy_);
+      if(passes > 0)
+        internal::smooth_over_rings(mesh.arrays(), r.contour_scalar, passes, internal::barycentric_areas(mesh.arrays()));
     }
     return r;
   }

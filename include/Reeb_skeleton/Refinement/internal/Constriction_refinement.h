@@ -9,12 +9,14 @@
 
 #include <Reeb_skeleton/Refinement/Constriction_options.h>
 #include <Reeb_skeleton/Refinement/low_pass_filter.h>
+#include <Reeb_skeleton/Refinement/internal/smooth_over_rings.h>
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -126,25 +128,50 @@ inline double loop_radius(const Mesh_arrays& a, const std::vector<Mesh_arrays::i
   return std::sqrt(mean_squared_radius(a, loop, c));
 }
 
-/// How much narrower the contour at position t of curve c is than the widest
-/// contours on each side of it within the node: 1 - r / min(max left, max
-/// right), with the radii of up to `samples` contours spread over the curve
-/// (both ends and t included).  Not narrower than one side: <= 0.
-inline double narrowing(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank, const Region_graph& g,
-                        const Index_concavity_curve& c, std::size_t t, double r_hint, std::size_t samples)
+/// The widths of a node's contours, sampled: the radius (`loop_radius`) of
+/// up to `samples` closed contours spread evenly over its concavity curve
+/// (both ends included), each replaced by the median of itself and its two
+/// sampled neighbours, so that one jagged contour of a noisy surface does
+/// not make a side look wide.  Built once per node that has a candidate.
+struct Width_profile
 {
-  (void)r_hint;
-  const std::size_t m = c.records.size();
-  auto radius_at = [&](std::size_t i) { return loop_radius(a, contour_loop(a, rank, g.contours[c.records[i]].vertex)); };
-  const double r = radius_at(t);
-  double left = 0., right = 0.;
-  const std::size_t step = std::max<std::size_t>(1, m / std::max<std::size_t>(samples, 2));
-  for(std::size_t i = 0; i < m; i += step) (i < t ? left : right) = std::max(i < t ? left : right, radius_at(i));
-  left = std::max(left, radius_at(0));
-  right = std::max(right, radius_at(m - 1));
-  const double side = std::min(left, right);
-  return side > 0. ? 1. - r / side : 0.;
-}
+  std::vector<std::size_t> at;   ///< positions in the curve
+  std::vector<double> width;     ///< filtered radii there
+
+  Width_profile(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank, const Region_graph& g,
+                const Index_concavity_curve& c, std::size_t samples)
+  {
+    const std::size_t m = c.records.size();
+    const std::size_t k = std::min(m, std::max<std::size_t>(samples, 2));
+    std::vector<double> raw;
+    for(std::size_t i = 0; i < k; ++i) {
+      const std::size_t t = k == 1 ? 0 : (i * (m - 1)) / (k - 1);
+      if(!at.empty() && at.back() == t) continue;
+      at.push_back(t);
+      raw.push_back(loop_radius(a, contour_loop(a, rank, g.contours[c.records[t]].vertex)));
+    }
+    width = raw;
+    for(std::size_t i = 1; i + 1 < raw.size(); ++i) {
+      double x[3] = {raw[i - 1], raw[i], raw[i + 1]};
+      std::sort(x, x + 3);
+      width[i] = x[1];
+    }
+  }
+
+  /// 1 - r / min(widest before t, widest after t): how much narrower a
+  /// contour of radius r at position t is than both sides; <= 0 when a side
+  /// is not wider.
+  double narrowing(std::size_t t, double r) const
+  {
+    double left = 0., right = 0.;
+    for(std::size_t i = 0; i < at.size(); ++i) {
+      if(at[i] < t) left = std::max(left, width[i]);
+      if(at[i] > t) right = std::max(right, width[i]);
+    }
+    const double side = std::min(left, right);
+    return side > 0. ? 1. - r / side : 0.;
+  }
+};
 
 /// Finds the constrictions of every node and subdivides the nodes at them.
 /// `g` is rewritten into the enhanced skeleton (parts); `curves` receives
@@ -180,6 +207,7 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
       }
     }
     std::vector<Index_constriction> found;
+    std::optional<Width_profile> widths; // built at the first candidate
     for(std::size_t t : strong_minima(c.filtered, opt.min_depth, opt.min_prominence)) {
       const std::size_t p = pos_of_record[t];
       if(opt.rule == Constriction_rule::concavity && p < last + min_part) continue; // greedy spacing
@@ -203,7 +231,8 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
         last = p;
         continue;
       }
-      k.narrowing = narrowing(a, rank, g, c, t, std::sqrt(r2), opt.width_samples);
+      if(!widths) widths.emplace(a, rank, g, c, opt.width_samples);
+      k.narrowing = widths->narrowing(t, loop_radius(a, k.loop));
       if(k.narrowing < opt.min_narrowing) continue;
       found.push_back(std::move(k));
     }

@@ -1,0 +1,257 @@
+// Copyright (c) 2026 Reeb_skeleton developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Trustworthy answers on shapes nobody tuned for (issue 10): procedural
+// articulated shapes with known tips, necks and parts
+// (support/articulated_shapes.h), clean, noisy and re-meshed.  The seeds
+// here (9000 on) are neither the tuning split (1000 on) nor the reported
+// split (5000 on) of benchmark/shape_quality_benchmark.  Scores are
+// computed by support/shape_scores.h, which does not use the code under
+// test (parts are counted by their own face components).
+
+#include "articulated_shapes.h"
+#include "mesh_transforms.h"
+#include "shape_scores.h"
+
+#include <Reeb_skeleton/affine_invariant_skeleton.h>
+#include <Reeb_skeleton/enhanced_topological_skeleton.h>
+#include <Reeb_skeleton/skeleton_topology.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace RS = Reeb_skeleton;
+namespace T = Reeb_skeleton::testing;
+typedef T::Kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
+
+constexpr double test_faces = 8000.;
+
+/// Meshed models, generated once per process.
+const T::Meshed_model& model(const std::string& family, std::uint32_t seed, std::size_t arms = 0)
+{
+  static std::map<std::string, T::Meshed_model> cache;
+  const std::string key = family + "/" + std::to_string(seed) + "/" + std::to_string(arms);
+  auto it = cache.find(key);
+  if(it == cache.end()) {
+    T::articulated::Shape_model m =
+      arms ? T::articulated::star(seed, arms) : T::articulated::make_model(family, seed);
+    it = cache.emplace(key, T::mesh_model(std::move(m), test_faces)).first;
+  }
+  return it->second;
+}
+
+/// Variants, made once per process.
+const T::Shape_instance& instance(const std::string& family, std::uint32_t seed, T::Shape_variant v)
+{
+  static std::map<std::string, T::Shape_instance> cache;
+  const std::string key = family + "/" + std::to_string(seed) + "/";
+  auto it = cache.find(key + T::to_string(v));
+  if(it != cache.end()) return it->second;
+  const T::Meshed_model& mm = model(family, seed);
+  auto clean = cache.find(key + "clean");
+  if(clean == cache.end()) clean = cache.emplace(key + "clean", T::make_clean_instance(mm)).first;
+  if(v == T::Shape_variant::clean) return clean->second;
+  return cache.emplace(key + T::to_string(v), T::make_variant(mm, clean->second, v)).first->second;
+}
+
+std::vector<K::Point_3> positions(const Mesh& m, const std::vector<Mesh::Vertex_index>& vs)
+{
+  std::vector<K::Point_3> p;
+  for(auto v : vs) p.push_back(m.point(v));
+  return p;
+}
+
+std::vector<K::Point_3> centroids(const RS::Skeleton_result<Mesh>& r)
+{
+  std::vector<K::Point_3> p;
+  for(const auto& c : r.constrictions) p.push_back(c.centroid);
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("Noise of 0.2 % of the diagonal: feature points = tips, unrefined nodes within 20 %", "[quality][noise]")
+{
+  for(const char* family : {"star", "quadruped", "hand"})
+    for(std::uint32_t seed : {9000u, 9001u}) {
+      const T::Shape_instance& clean = instance(family, seed, T::Shape_variant::clean);
+      const T::Shape_instance& noisy = instance(family, seed, T::Shape_variant::noise_0_2);
+      const Mesh mc = T::soup_to_mesh<Mesh>(clean.soup), mn = T::soup_to_mesh<Mesh>(noisy.soup);
+      const auto rc = RS::enhanced_topological_skeleton(mc, RS::parameters::refine_constrictions(false));
+      const auto rn = RS::enhanced_topological_skeleton(mn, RS::parameters::refine_constrictions(false));
+      INFO(family << " seed " << seed);
+      const T::Tip_score tc = T::score_tips(clean, positions(mc, rc.feature_points));
+      const T::Tip_score tn = T::score_tips(noisy, positions(mn, rn.feature_points));
+      CHECK(tc.points == clean.truth.tips.size());
+      CHECK(tc.matched == clean.truth.tips.size());
+      CHECK(tn.points == noisy.truth.tips.size());
+      CHECK(tn.matched == noisy.truth.tips.size());
+      const double ratio = double(rn.reeb_graph_nodes) / double(rc.reeb_graph_nodes);
+      CHECK(ratio >= 0.8);
+      CHECK(ratio <= 1.2);
+
+      // The paper's 1-ring extrema stay available, and noise multiplies them.
+      const auto literal = RS::enhanced_topological_skeleton(
+        mn, RS::parameters::refine_constrictions(false).extrema_rule(RS::Extrema_rule::literal));
+      CHECK(literal.feature_points.size() >= rn.feature_points.size());
+    }
+}
+
+TEST_CASE("Resampling: two resolutions give the same feature points and constrictions", "[quality][resampling]")
+{
+  for(const char* family : {"hand", "quadruped", "necked_tube"})
+    for(std::uint32_t seed : {9000u, 9001u}) {
+      // Re-meshed at 0.6 times the edge length of the clean mesh.
+      const T::Shape_instance& coarse = instance(family, seed, T::Shape_variant::clean);
+      const T::Shape_instance& fine = instance(family, seed, T::Shape_variant::fine);
+      const Mesh mc = T::soup_to_mesh<Mesh>(coarse.soup), mf = T::soup_to_mesh<Mesh>(fine.soup);
+      REQUIRE(num_faces(mf) > 2 * num_faces(mc));
+      const auto rc = RS::enhanced_topological_skeleton(mc);
+      const auto rf = RS::enhanced_topological_skeleton(mf);
+      INFO(family << " seed " << seed << ": " << num_faces(mc) << " and " << num_faces(mf) << " faces");
+      CHECK(rc.feature_points.size() == rf.feature_points.size());
+      CHECK(rc.constrictions.size() == rf.constrictions.size());
+    }
+}
+
+TEST_CASE("Necks: a constriction at every neck, none on the tubes elsewhere", "[quality][necks]")
+{
+  for(std::uint32_t seed : {9000u, 9001u, 9002u}) {
+    // Necked tubes: each neck found, nothing else (a tube has no junction).
+    const T::Shape_instance& s = instance("necked_tube", seed, T::Shape_variant::clean);
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    const auto r = RS::enhanced_topological_skeleton(m);
+    const T::Neck_score k = T::score_necks(s, centroids(r));
+    INFO("necked tube seed " << seed << ": " << s.truth.necks.size() << " necks, " << k.detections << " detections");
+    REQUIRE(s.truth.necks.size() >= 1);
+    CHECK(k.false_positives == 0);
+    CHECK(k.neutral == 0);
+    CHECK(k.true_positives == s.truth.necks.size());
+
+    // Smooth tapering tubes: no constriction at all.
+    const T::Shape_instance& t = instance("tapered_tube", seed, T::Shape_variant::clean);
+    REQUIRE(t.truth.necks.empty());
+    const auto rt = RS::enhanced_topological_skeleton(T::soup_to_mesh<Mesh>(t.soup));
+    INFO("tapered tube seed " << seed);
+    CHECK(rt.constrictions.empty());
+
+    // The concavity rule alone (before the narrowing test) stays available;
+    // on noise it takes bumps for necks, the narrowing test does not.
+    const T::Shape_instance& noisy = instance("necked_tube", seed, T::Shape_variant::noise_0_2);
+    const Mesh mn = T::soup_to_mesh<Mesh>(noisy.soup);
+    const T::Neck_score narrowing = T::score_necks(noisy, centroids(RS::enhanced_topological_skeleton(mn)));
+    const T::Neck_score concavity = T::score_necks(
+      noisy, centroids(RS::enhanced_topological_skeleton(
+               mn, RS::parameters::constriction_rule(RS::Constriction_rule::concavity))));
+    CHECK(narrowing.false_positives == 0);
+    CHECK(concavity.false_positives >= narrowing.false_positives);
+  }
+}
+
+TEST_CASE("Parts: every part is one edge-connected set of faces, for every graph builder", "[quality][parts]")
+{
+  for(const char* family : {"hand", "quadruped", "torus", "cup"})
+    for(T::Shape_variant v : {T::Shape_variant::clean, T::Shape_variant::noise_0_5}) {
+      const T::Shape_instance& s = instance(family, 9000u, v);
+      const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+      INFO(family << " " << s.variant);
+      const auto tierny = RS::enhanced_topological_skeleton(m);
+      const T::Part_connectivity pt = T::part_connectivity(s.soup, tierny.face_node);
+      CHECK(pt.split_labels == 0);
+      CHECK(pt.labels == num_vertices(tierny.skeleton));
+      const auto mortara = RS::affine_invariant_skeleton(m);
+      CHECK(T::part_connectivity(s.soup, mortara.face_node).split_labels == 0);
+      // Vertices too: every node's vertices are joined by edges inside it.
+      CHECK(T::vertex_part_connectivity(s.soup, tierny.vertex_node).split_labels == 0);
+      CHECK(T::vertex_part_connectivity(s.soup, mortara.vertex_node).split_labels == 0);
+      // The graph keeps the genus: parts were handed over, no arc was made.
+      CHECK(long(RS::number_of_independent_cycles(tierny.skeleton)) == s.truth.genus);
+
+      // The sweep's regions as they are stay available; on noise they are not connected.
+      if(v == T::Shape_variant::noise_0_5) {
+        const auto raw = RS::enhanced_topological_skeleton(m, RS::parameters::connected_parts(false));
+        CHECK(T::part_connectivity(s.soup, raw.face_node).split_labels > 0);
+      }
+    }
+}
+
+TEST_CASE("Tailor regions at the shape's scale: a star with k arms gives k regions and k leaves", "[quality][tailor]")
+{
+  for(std::size_t k = 3; k <= 8; ++k) {
+    const T::Meshed_model& mm = model("star", 9000u + std::uint32_t(k), k);
+    const T::Shape_instance s = T::make_clean_instance(mm);
+    REQUIRE(s.truth.tips.size() == k);
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    const auto r = RS::affine_invariant_skeleton(m);
+    INFO(k << " arms");
+    const T::Tip_score tips = T::score_tips(s, positions(m, r.feature_points));
+    CHECK(r.feature_points.size() == k);
+    CHECK(tips.matched == k);
+    CHECK(RS::leaves(r.skeleton).size() == k);
+  }
+}
+
+TEST_CASE("Invariance: similarity and mesh type leave the answers unchanged", "[quality][invariance]")
+{
+  for(const char* family : {"hand", "quadruped"}) {
+    const T::Shape_instance& clean = instance(family, 9001u, T::Shape_variant::clean);
+    const T::Shape_instance& moved = instance(family, 9001u, T::Shape_variant::rigid);
+    const Mesh mc = T::soup_to_mesh<Mesh>(clean.soup), mm = T::soup_to_mesh<Mesh>(moved.soup);
+    const auto rc = RS::enhanced_topological_skeleton(mc);
+    const auto rm = RS::enhanced_topological_skeleton(mm);
+    INFO(family);
+    CHECK(rc.feature_points == rm.feature_points);
+    CHECK(rc.constrictions.size() == rm.constrictions.size());
+    CHECK(rc.face_node == rm.face_node);
+    const auto ac = RS::affine_invariant_skeleton(mc);
+    const auto am = RS::affine_invariant_skeleton(mm);
+    CHECK(ac.feature_points == am.feature_points);
+    CHECK(ac.face_node == am.face_node);
+
+    // Polyhedron_3 gives the very same parts.
+    const Polyhedron p = T::soup_to_mesh<Polyhedron>(clean.soup);
+    const auto rp = RS::enhanced_topological_skeleton(p);
+    CHECK(rp.face_node == rc.face_node);
+    CHECK(rp.vertex_node == rc.vertex_node);
+    const auto ap = RS::affine_invariant_skeleton(p);
+    CHECK(ap.face_node == ac.face_node);
+  }
+}
+
+TEST_CASE("Components are independent: feature points of a union are those of each part", "[quality][components]")
+{
+  // The acceptance runs in rounds over all components at once; it must
+  // give each component what it gets alone.
+  const T::Shape_instance& a = instance("hand", 9000u, T::Shape_variant::clean);
+  const T::Shape_instance& b = instance("star", 9000u, T::Shape_variant::clean);
+  T::Soup both = a.soup;
+  const std::size_t offset = both.points.size();
+  for(const K::Point_3& p : b.soup.points) both.points.push_back(p + K::Vector_3(50., 0., 0.));
+  for(T::Triangle t : b.soup.triangles) both.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const Mesh ma = T::soup_to_mesh<Mesh>(a.soup), mb = T::soup_to_mesh<Mesh>(b.soup), mu = T::soup_to_mesh<Mesh>(both);
+  std::vector<Mesh::Vertex_index> fa, fb, fu;
+  RS::crossed_extrema_feature_points(ma, std::back_inserter(fa));
+  RS::crossed_extrema_feature_points(mb, std::back_inserter(fb));
+  RS::crossed_extrema_feature_points(mu, std::back_inserter(fu));
+  std::vector<std::size_t> expected, got;
+  for(auto v : fa) expected.push_back(std::size_t(v));
+  for(auto v : fb) expected.push_back(std::size_t(v) + offset);
+  for(auto v : fu) got.push_back(std::size_t(v));
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  CHECK(got == expected);
+  CHECK(fa.size() == a.truth.tips.size());
+}
