@@ -332,7 +332,9 @@ TEST_CASE("the method's defaults and named parameters", "[affine][parameters]")
   // The defaults are Mortara's: Tailor regions, ring distance, ring expansion.
   const RS::Ring_distance<Mesh> ring(m);
   const auto explicit_defaults = RS::affine_invariant_skeleton(
-    m, RS::parameters::feature_point_policy(RS::Curvature_region_features<>({0.01, 0.02, 0.04}, 0.75 * CGAL_PI))
+    m, RS::parameters::feature_point_policy(RS::Curvature_region_features<>(
+                                              RS::Curvature_region_features<>::default_disc_radii(), 0.75 * CGAL_PI,
+                                              RS::Feature_region_rule::scale_discs))
          .distance_policy(std::cref(ring))
          .graph_builder(RS::Ring_expansion_graph()));
   CHECK(shape_of(m, explicit_defaults) == shape_of(m, r));
@@ -348,7 +350,10 @@ TEST_CASE("the method's defaults and named parameters", "[affine][parameters]")
 
   // Tailor parameters.
   CHECK(RS::affine_invariant_skeleton(m, RS::parameters::curvature_threshold(CGAL_PI)).feature_points.empty());
-  const auto one_radius = RS::parameters::tailor_radii(std::vector<double>{0.02}).curvature_threshold(2.);
+  // (Mortara and Patane's rule: components of the angle above the threshold.)
+  const auto one_radius = RS::parameters::tailor_radii(std::vector<double>{0.02})
+                            .curvature_threshold(2.)
+                            .feature_region_rule(RS::Feature_region_rule::components);
   CHECK(RS::affine_invariant_skeleton(m, one_radius).feature_points.size() == 4);
   CHECK_THROWS_AS(RS::affine_invariant_skeleton(m, RS::parameters::tailor_radii(std::vector<double>{})), RS::Bad_input);
   CHECK_THROWS_AS(RS::affine_invariant_skeleton(m, RS::parameters::curvature_threshold(std::nan(""))), RS::Bad_input);

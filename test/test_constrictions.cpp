@@ -194,7 +194,10 @@ TEST_CASE("constrictions and parts are invariant under similarities and re-order
     const Mesh m = mesh_of(soups[i]);
     const Result before = skeleton(m);
     const std::vector<std::size_t> id = identity(num_vertices(m));
-    REQUIRE(!before.constrictions.empty());
+    // The star's arms are narrowest where they leave the body: junctions,
+    // not narrowings (the narrowing rule, doc/constrictions.md); its parts
+    // must be invariant all the same.
+    if(i < 2) REQUIRE(!before.constrictions.empty());
     for(std::uint32_t seed : {1u, 2u}) {
       Mesh moved = m;
       T::apply_similarity(moved, seed, K::Vector_3(3.5, -20., 7.25), seed == 1 ? 0.01 : 250.);
@@ -223,7 +226,7 @@ TEST_CASE("constriction records are consistent", "[constrictions][records]")
 {
   std::vector<std::pair<std::string, Mesh> > meshes;
   meshes.emplace_back("necked_chain(5)", mesh_of(jittered(T::necked_chain(5, 1., 0.4, 48))));
-  meshes.emplace_back("star(5)", mesh_of(jittered(T::star(5, 48))));
+  meshes.emplace_back("finger(3)", mesh_of(jittered(T::finger(3, 40))));
   Mesh cat;
   RS::IO::read_mesh(std::string(REEB_SKELETON_DATA_DIR) + "/cat.off", cat);
   meshes.emplace_back("cat.off", cat);
@@ -271,7 +274,7 @@ TEST_CASE("closed contours are most contours on a real mesh", "[constrictions][c
 
 TEST_CASE("refine_constrictions(false) returns the dual Reeb graph", "[constrictions][refinement]")
 {
-  for(const T::Soup& s : {jittered(T::necked_chain(5, 1., 0.4, 48)), jittered(T::star(5, 48))}) {
+  for(const T::Soup& s : {jittered(T::necked_chain(5, 1., 0.4, 48)), jittered(T::finger(4, 32))}) {
     const Mesh m = mesh_of(s);
     const Result refined = skeleton(m);
     const Result plain = RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false));
