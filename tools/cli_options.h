@@ -50,6 +50,11 @@ struct Options
   bool has_threshold = false;
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
+  // The rules of issue 10 (doc/shape_quality.md); the paper's literal rules on request.
+  std::string extrema = "persistent";      // crossed extrema: persistent | literal
+  std::string constrictions = "narrowing"; // narrowing | concavity
+  std::string regions = "discs";           // Tailor regions: discs | components
+  std::string parts = "connected";         // connected | swept
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
   int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
@@ -204,6 +209,20 @@ inline void add_options(CLI::App& app, Options& o)
        "--threshold", [&o](double t) { o.threshold = t, o.has_threshold = true; },
        "tailor: angle threshold in radians (0.75 pi = 2.356)")
     ->check(real_in(0., 3.14159265358979323846, false, false))->group(method);
+  app.add_option("--extrema", o.extrema,
+                 "crossed extrema from: persistent (topological persistence >= epsilon) | literal (every 1-ring "
+                 "extremum, the paper's)")
+    ->check(one_of({"persistent", "literal"}))->group(method);
+  app.add_option("--constrictions", o.constrictions,
+                 "narrowing (narrower than both sides, deepest first) | concavity (strong concavity minima only)")
+    ->check(one_of({"narrowing", "concavity"}))->group(method);
+  app.add_option("--regions", o.regions,
+                 "Tailor regions: discs (high-curvature caps per radius, united) | components (of the largest "
+                 "angle above the threshold, the paper's)")
+    ->check(one_of({"discs", "components"}))->group(method);
+  app.add_option("--parts", o.parts,
+                 "connected (every part one edge-connected set of faces) | swept (the sweep's regions as they are)")
+    ->check(one_of({"connected", "swept"}))->group(method);
   app.add_option("--cutoff", o.cutoff, "low-pass cutoff of the concavity curves (10)")
     ->check(integer_in(0, 1000000000))->group(method);
   app.add_flag_callback("--refine", [&o] { o.refine = 1; }, "subdivide nodes at constrictions")->group(method);

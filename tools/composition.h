@@ -78,6 +78,10 @@ struct Composition
   std::vector<double> radii;        ///< Tailor, relative (empty: default)
   std::optional<double> threshold;  ///< Tailor (none: default)
   std::size_t cutoff = 10;
+  RS::Extrema_rule extrema = RS::Extrema_rule::persistent;               ///< crossed extrema
+  RS::Constriction_rule constrictions = RS::Constriction_rule::narrowing; ///< refinement
+  RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
+  bool connected_parts = true;
 
   std::string default_features() const { return method == "mortara" ? "tailor" : "crossed"; }
   std::string default_distance() const { return method == "mortara" ? "ring" : "dijkstra"; }
@@ -106,8 +110,8 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
 {
   const Composition r = c.resolved();
   auto with_features = [&](auto&& k) {
-    if(r.features == "tailor") return k(RS::Curvature_region_features<>(r.radii, r.threshold));
-    if(r.features == "crossed") return k(RS::Crossed_extrema_features(r.epsilon));
+    if(r.features == "tailor") return k(RS::Curvature_region_features<>(r.radii, r.threshold, r.regions));
+    if(r.features == "crossed") return k(RS::Crossed_extrema_features(r.epsilon, 8, r.extrema));
     throw std::invalid_argument("unknown feature-point policy '" + r.features + "'");
   };
   return with_features([&](const auto& features) {
@@ -119,12 +123,14 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
     return with_graph([&](const auto& graph) {
       RS::Constriction_options options;
       options.cutoff = r.cutoff;
+      options.rule = r.constrictions;
       const RS::Optional_refinement<RS::Constriction_refinement<> > refinement{
         RS::Constriction_refinement<>(options), r.refine == 1};
       const auto p = np.feature_point_policy(features)
                        .graph_builder(graph)
                        .distance_policy(std::cref(dist))
-                       .refinement_policy(refinement);
+                       .refinement_policy(refinement)
+                       .connected_parts(r.connected_parts);
       if(r.method == "mortara") return RS::affine_invariant_skeleton(tm, p);
       return RS::enhanced_topological_skeleton(tm, p);
     });

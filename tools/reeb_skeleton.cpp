@@ -116,6 +116,10 @@ Composition composition_of(const Options& o)
   c.radii = o.radii;
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
+  c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
+  c.constrictions = o.constrictions == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
+  c.regions = o.regions == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
+  c.connected_parts = o.parts == "connected";
   return c.resolved();
 }
 
@@ -126,13 +130,18 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   auto note = [&](const char* option, const std::string& why) {
     if(o.was_given(option)) notes.push_back(std::string(option) + " is ignored: " + why);
   };
-  if(c.features != "crossed") note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
+  if(c.features != "crossed") {
+    note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
+    note("--extrema", "features " + c.features + " do not use it (crossed extrema do)");
+  }
   if(c.features != "tailor") {
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
+    note("--regions", "features " + c.features + " do not use it (tailor does)");
   }
   if(!c.refine) {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
+    note("--constrictions", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
   }
   return notes;

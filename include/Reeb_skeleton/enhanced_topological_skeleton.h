@@ -44,7 +44,7 @@ namespace Reeb_skeleton {
 ///   \cgalParamNBegin{extrema_rule} \cgalParamDescription{`Extrema_rule::persistent` or `literal` (the paper's
 ///     1-ring extrema)} \cgalParamDefault{`Extrema_rule::persistent`} \cgalParamNEnd
 ///   \cgalParamNBegin{extrema_persistence} \cgalParamDescription{persistence of a persistent extremum, a fraction
-///     of the largest distance, in [0, 1]} \cgalParamDefault{`epsilon`} \cgalParamNEnd
+///     of the largest distance, in [0, 1]} \cgalParamDefault{0.2 `epsilon`} \cgalParamNEnd
 ///   \cgalParamNBegin{mapping_policy} \cgalParamDescription{a `MappingFunctionPolicy`} \cgalParamDefault{`Feature_point_mapping`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_function_map} \cgalParamDescription{a readable vertex map of `double` swept instead of
 ///     f_m (no feature points are computed); excludes the feature-point, mapping and distance parameters} \cgalParamNEnd

@@ -30,12 +30,20 @@ enum class Extrema_rule {
   /// paper's rule, SPEC 1.2): every noise bump of the surface is one.
   literal,
   /// The extrema among those whose topological persistence is at least the
-  /// threshold `extrema_persistence` (default: epsilon), in the normalised
-  /// units of fg1, fg2 (default).
+  /// threshold `extrema_persistence` (default: 0.2 epsilon), in the normalised
+  /// units of fg1, fg2 (default: 0.2 epsilon).
   persistent
 };
 
 namespace internal {
+
+/// The default persistence threshold of `Extrema_rule::persistent`, as a
+/// fraction of epsilon: 0.2 (0.01 for epsilon = 0.05).  On the tuning split
+/// of the procedural shapes, 0.01 to 0.05 give the right number of feature
+/// points on the same shapes (under noise of 0.5 % of the diagonal too) and
+/// 0.08 starts losing short limbs; the lowest keeps the short protrusions
+/// of real meshes (fingers) best (doc/shape_quality.md).
+constexpr double default_persistence_factor = 0.2;
 
 /// What the feature-point stage computes, per connected component `c`:
 /// the diameter end points `vs1[c]`, `vs2[c]`, its length `diameter[c]`;
@@ -265,7 +273,7 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
     r.fg1[v] = max1[comp[v]] > 0. ? da[v] / max1[comp[v]] : 0.;
     r.fg2[v] = max2[comp[v]] > 0. ? db[v] / max2[comp[v]] : 0.;
   }
-  if(persistence < 0.) persistence = epsilon;
+  if(persistence < 0.) persistence = default_persistence_factor * epsilon;
   const std::vector<index> e1 = rule == Extrema_rule::literal ? local_extrema(a, r.fg1)
                                                               : persistent_extrema(a, r.fg1, persistence);
   const std::vector<index> e2 = rule == Extrema_rule::literal ? local_extrema(a, r.fg2)
@@ -349,7 +357,7 @@ inline void check_epsilon(double epsilon)
   }
 }
 
-/// A persistence threshold in [0, 1] (the normalised units of fg1, fg2); < 0: epsilon.
+/// A persistence threshold in [0, 1] (the normalised units of fg1, fg2); -1: the default.
 inline void check_persistence(double persistence)
 {
   if(!(persistence <= 1.) || (persistence < 0. && persistence != -1.)) {
@@ -381,7 +389,7 @@ inline void check_diameter_iterations(int iterations)
 /// `extrema_rule` (`Extrema_rule::persistent`, default, or `literal`, the
 /// paper's 1-ring extrema), `extrema_persistence` (the persistence a
 /// persistent extremum needs, in [0, 1], as a fraction of the largest
-/// distance; default `epsilon`), `vertex_point_map`.
+/// distance; default 0.2 `epsilon`), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
 OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIterator out,

@@ -32,7 +32,7 @@ namespace Reeb_skeleton {
 /// method's distance policy.  `rule` chooses the extrema the rule starts
 /// from: `Extrema_rule::persistent` (default) keeps those of topological
 /// persistence at least `persistence` (a fraction of the largest distance;
-/// negative: `epsilon`), `Extrema_rule::literal` every 1-ring extremum as
+/// negative: 0.2 `epsilon`), `Extrema_rule::literal` every 1-ring extremum as
 /// in the paper (doc/shape_quality.md).
 class Crossed_extrema_features
 {
@@ -58,7 +58,10 @@ public:
   int diameter_iterations() const { return iterations_; }
   Extrema_rule extrema_rule() const { return rule_; }
   /// The persistence threshold in effect.
-  double extrema_persistence() const { return persistence_ < 0. ? epsilon_ : persistence_; }
+  double extrema_persistence() const
+  {
+    return persistence_ < 0. ? internal::default_persistence_factor * epsilon_ : persistence_;
+  }
 
 private:
   double epsilon_;
