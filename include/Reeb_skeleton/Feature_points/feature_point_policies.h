@@ -139,8 +139,12 @@ public:
                             1);
         std::vector<std::vector<double> > theta;
         tailor.angles(theta);
+        // The regions are measured on the normalised arrays: radii in their unit
+        // (times the power of two Mesh_arrays::scale, exactly).
+        std::vector<double> radii = tailor.radii();
+        for(double& r : radii) r *= mesh.arrays().scale;
         const std::vector<char> high =
-          internal::scale_disc_regions(mesh.arrays(), tailor.triangles(), theta, tailor.radii(), threshold);
+          internal::scale_disc_regions(mesh.arrays(), tailor.triangles(), theta, radii, threshold);
         k.assign(high.begin(), high.end());
         return internal::curvature_regions(mesh.arrays(), k, 0.5).representative;
       }
