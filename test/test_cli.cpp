@@ -10,7 +10,15 @@
 
 #include "cli_run.h"
 
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -30,6 +38,49 @@ std::string without_timings(const std::string& json)
 
 const std::string cat = std::string(REEB_SKELETON_DATA_DIR) + "/cat.off";
 const std::string torus = std::string(REEB_SKELETON_DATA_DIR) + "/torus.off";
+
+// Parts (labels of a .seg file, one per face of the text OFF file `off`)
+// made of more than one edge-connected set of faces.  Counted here, on the
+// files, not by the code under test.
+std::size_t split_parts(const std::string& off, const std::string& seg)
+{
+  std::istringstream in(slurp(off));
+  std::string magic;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> magic >> nv >> nf >> ne;
+  double x;
+  for(std::size_t i = 0; i < 3 * nv; ++i) in >> x;
+  std::vector<std::vector<std::size_t> > faces(nf);
+  for(auto& f : faces) {
+    std::size_t k = 0;
+    in >> k;
+    f.resize(k);
+    for(auto& v : f) in >> v;
+  }
+  std::istringstream ls(slurp(seg));
+  std::vector<long> label(nf);
+  for(long& l : label) ls >> l;
+  std::vector<std::size_t> parent(nf);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t a) {
+    while(parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> edge_face;
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t i = 0; i < faces[f].size(); ++i) {
+      const std::size_t a = faces[f][i], b = faces[f][(i + 1) % faces[f].size()];
+      const auto e = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto it = edge_face.find(e);
+      if(it == edge_face.end()) edge_face.emplace(e, f);
+      else if(label[it->second] == label[f]) parent[find(it->second)] = find(f);
+    }
+  std::map<long, std::set<std::size_t> > pieces;
+  for(std::size_t f = 0; f < nf; ++f) pieces[label[f]].insert(find(f));
+  std::size_t split = 0;
+  for(const auto& p : pieces) split += p.second.size() > 1;
+  return split;
+}
 
 } // namespace
 
@@ -134,4 +185,56 @@ TEST_CASE("cli: methods and policies by name", "[cli]")
   CHECK(run("'" + torus + "' --method mortara --radii 0.1,x").code == 2);
   CHECK(run("'" + torus + "' --method mortara --radii 0,0.1").code == 2);
   CHECK(run("'" + torus + "' --method mortara --threshold inf").code == 2);
+}
+
+TEST_CASE("cli: the paper's literal rules and the new defaults by name", "[cli][quality]")
+{
+  const std::string d = temp_dir();
+  // The defaults are the rules of issue 10, and the JSON says so.
+  const Run def = run("'" + cat + "' --quiet --json " + d + "/q.json --segmentation " + d + "/q.seg");
+  INFO(def.err);
+  REQUIRE(def.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(d + "/q.json"));
+  CHECK(j["parameters"]["extrema"] == "persistent");
+  CHECK(j["parameters"]["constriction_rule"] == "narrowing");
+  CHECK(j["parameters"]["region_rule"] == "discs");
+  CHECK(j["parameters"]["connected_parts"] == true);
+  // Every part the program writes is one edge-connected set of faces.
+  CHECK(split_parts(cat, d + "/q.seg") == 0);
+
+  // The paper's rules, each by its option.
+  const Run lit = run("'" + cat + "' --quiet --json " + d + "/l.json --extrema literal --constriction-rule concavity "
+                      "--no-connected-parts");
+  INFO(lit.err);
+  REQUIRE(lit.code == 0);
+  CHECK(lit.err.empty());
+  const nlohmann::json jl = nlohmann::json::parse(slurp(d + "/l.json"));
+  CHECK(jl["parameters"]["extrema"] == "literal");
+  CHECK(jl["parameters"]["constriction_rule"] == "concavity");
+  CHECK(jl["parameters"]["connected_parts"] == false);
+  // Persistent extrema are a subset of the 1-ring extrema the literal rule starts from.
+  CHECK(jl["feature_points"].size() >= j["feature_points"].size());
+
+  // Tailor regions: the rule decides the default radii.
+  const Run comp = run("'" + cat + "' --quiet --method mortara --region-rule components --json " + d + "/c.json");
+  INFO(comp.err);
+  REQUIRE(comp.code == 0);
+  const nlohmann::json jc = nlohmann::json::parse(slurp(d + "/c.json"));
+  CHECK(jc["parameters"]["region_rule"] == "components");
+  CHECK(jc["parameters"]["radii"] == nlohmann::json({0.01, 0.02, 0.04}));
+  const Run discs = run("'" + cat + "' --quiet --method mortara --json " + d + "/r.json");
+  REQUIRE(discs.code == 0);
+  CHECK(nlohmann::json::parse(slurp(d + "/r.json"))["parameters"]["radii"] == nlohmann::json({0.06, 0.09, 0.12}));
+
+  // Options the composition does not use are noted, contradictions and unknown rules are usage errors.
+  const Run ignored = run("'" + torus + "' --quiet --method mortara --extrema literal --constriction-rule concavity");
+  CHECK(ignored.code == 0);
+  CHECK(ignored.err.find("--extrema is ignored") != std::string::npos);
+  CHECK(ignored.err.find("--constriction-rule is ignored") != std::string::npos);
+  CHECK(run("'" + torus + "' --quiet --region-rule components").err.find("--region-rule is ignored") !=
+        std::string::npos);
+  CHECK(run("'" + torus + "' --connected-parts --no-connected-parts").code == 2);
+  CHECK(run("'" + torus + "' --extrema some").code == 2);
+  CHECK(run("'" + torus + "' --constriction-rule deepest").code == 2);
+  CHECK(run("'" + torus + "' --region-rule caps").code == 2);
 }

@@ -53,10 +53,10 @@ struct Options
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
   // The rules of issue 10 (doc/shape_quality.md); the paper's literal rules on request.
-  std::string extrema = "persistent";      // crossed extrema: persistent | literal
-  std::string constrictions = "narrowing"; // narrowing | concavity
-  std::string regions = "discs";           // Tailor regions: discs | components
-  std::string parts = "connected";         // connected | swept
+  std::string extrema = "persistent";          // crossed extrema: persistent | literal
+  std::string constriction_rule = "narrowing"; // narrowing | concavity
+  std::string region_rule = "discs";           // Tailor regions: discs | components
+  bool connected_parts = true;                 // --connected-parts / --no-connected-parts
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
   int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
@@ -215,20 +215,23 @@ inline void add_options(CLI::App& app, Options& o)
        "--threshold", [&o](double t) { o.threshold = t, o.has_threshold = true; },
        "tailor: angle threshold in radians (0.75 pi = 2.356)")
     ->check(real_in(0., 3.14159265358979323846, false, false))->group(method);
+  // The rules of issue 10 (doc/shape_quality.md); the paper's literal rules on request.
   app.add_option("--extrema", o.extrema,
-                 "crossed extrema from: persistent (topological persistence >= epsilon) | literal (every 1-ring "
-                 "extremum, the paper's)")
+                 "crossed extrema from: persistent (topological persistence >= 0.2 epsilon, default) | literal "
+                 "(every 1-ring extremum, the paper's)")
     ->check(one_of({"persistent", "literal"}))->group(method);
-  app.add_option("--constrictions", o.constrictions,
-                 "narrowing (narrower than both sides, deepest first) | concavity (strong concavity minima only)")
+  app.add_option("--constriction-rule", o.constriction_rule,
+                 "narrowing (narrower than both sides, deepest first, default) | concavity (every strong "
+                 "concavity minimum, the paper's)")
     ->check(one_of({"narrowing", "concavity"}))->group(method);
-  app.add_option("--regions", o.regions,
-                 "Tailor regions: discs (high-curvature caps per radius, united) | components (of the largest "
+  app.add_option("--region-rule", o.region_rule,
+                 "tailor: discs (high-curvature caps per radius, united, default) | components (of the largest "
                  "angle above the threshold, the paper's)")
     ->check(one_of({"discs", "components"}))->group(method);
-  app.add_option("--parts", o.parts,
-                 "connected (every part one edge-connected set of faces) | swept (the sweep's regions as they are)")
-    ->check(one_of({"connected", "swept"}))->group(method);
+  app.add_flag_callback("--connected-parts", [&o] { o.connected_parts = true; },
+                        "every part one edge-connected set of faces (default)")->group(method);
+  app.add_flag_callback("--no-connected-parts", [&o] { o.connected_parts = false; },
+                        "the graph builder's regions as they are (the papers')")->group(method);
   app.add_option("--cutoff", o.cutoff, "low-pass cutoff of the concavity curves (10)")
     ->check(integer_in(0, 1000000000))->group(method);
   app.add_flag_callback("--refine", [&o] { o.refine = 1; }, "subdivide nodes at constrictions")->group(method);
@@ -289,6 +292,8 @@ inline Options parse_options(int argc, const char* const* argv)
   for(const CLI::Option* opt : app.get_options())
     if(opt->count() > 0 && !opt->get_lnames().empty()) o.given.insert("--" + opt->get_lnames().front());
   if(o.was_given("--refine") && o.was_given("--no-refine")) throw Usage_error("--refine and --no-refine exclude each other");
+  if(o.was_given("--connected-parts") && o.was_given("--no-connected-parts"))
+    throw Usage_error("--connected-parts and --no-connected-parts exclude each other");
   if(o.was_given("--progress") && o.was_given("--no-progress"))
     throw Usage_error("--progress and --no-progress exclude each other");
   return o;

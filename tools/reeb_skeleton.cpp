@@ -119,9 +119,10 @@ Composition composition_of(const Options& o)
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
   c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
-  c.constrictions = o.constrictions == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
-  c.regions = o.regions == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
-  c.connected_parts = o.parts == "connected";
+  c.constrictions =
+    o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
+  c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
+  c.connected_parts = o.connected_parts;
   return c.resolved();
 }
 
@@ -139,12 +140,12 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   if(c.features != "tailor") {
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
-    note("--regions", "features " + c.features + " do not use it (tailor does)");
+    note("--region-rule", "features " + c.features + " do not use it (tailor does)");
   }
   if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
   if(!c.refine) {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
-    note("--constrictions", "the skeleton is not refined at constrictions (see --refine)");
+    note("--constriction-rule", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
   }
   return notes;

@@ -92,8 +92,11 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
   if(numbering.repair)
     doc["repair"] = {{"vertices", summary.vertices}, {"faces", summary.faces}, {"changes", numbering.repair->changes}};
 
+  // The default radii are the region rule's (Curvature_region_features).
   const std::vector<double> radii =
-    c.radii.empty() ? RS::Tailor_curvature<Mesh>::default_radii() : c.radii;
+    !c.radii.empty() ? c.radii
+    : c.regions == RS::Feature_region_rule::scale_discs ? RS::Curvature_region_features<>::default_disc_radii()
+                                                         : RS::Tailor_curvature<Mesh>::default_radii();
   doc["parameters"] = {
     {"method", c.method},
     {"features", c.features},
@@ -104,7 +107,11 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"radii", radii},
     {"threshold", c.threshold ? *c.threshold : RS::Tailor_curvature<Mesh>::default_threshold()},
     {"cutoff", o.cutoff},
-    {"refine", c.refine == 1}};
+    {"refine", c.refine == 1},
+    {"extrema", c.extrema == RS::Extrema_rule::literal ? "literal" : "persistent"},
+    {"constriction_rule", c.constrictions == RS::Constriction_rule::concavity ? "concavity" : "narrowing"},
+    {"region_rule", c.regions == RS::Feature_region_rule::components ? "components" : "discs"},
+    {"connected_parts", c.connected_parts}};
 
   Json features = Json::array();
   for(auto v : r.feature_points) features.push_back(input_vertex(v));
