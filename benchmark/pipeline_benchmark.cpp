@@ -5,7 +5,7 @@
 // on the same mesh in the same run (the baseline), on the meshes of the
 // shared collection and on a procedural star at ~10k, ~100k and ~1M faces.
 //
-//   pipeline_benchmark [SHARED_DATA_DIR] [--quick]
+//   pipeline_benchmark [SHARED_DATA_DIR] [--quick] [--stars-only]
 //
 // Prints one JSON line per mesh and stage, then one summary line per mesh:
 //   {"bench":"pipeline","mesh":...,"V":...,"F":...,"stage":...,"seconds":...}
@@ -13,7 +13,14 @@
 //    "refinement_over_sweep":...,"curvature_over_sweep":...,"pipeline_seconds":...,
 //    "pipeline_per_nlogn_ns":...,"compute_per_nlogn_ns":...,"bgl_over_array_dijkstra":...}
 // "pipeline" is read + feature points + mapping function + sweep + graph;
-// "compute" the same without the read.
+// "compute" the same without the read.  The goal of issue 10 is
+//   "refined_over_cgal_read_dijkstra": (read + the whole refined method with
+//   its defaults: persistent extrema, narrowing constrictions, connected
+//   parts, wall clock of the call) / (CGAL's OFF reader into a Surface_mesh +
+//   one single-source edge Dijkstra over the package's arrays), all measured
+//   in the same run; "literal_refined_over_cgal_read_dijkstra" the same with
+//   the paper's rules (1-ring extrema, concavity minima, the sweep's regions).
+// `--stars-only` skips the shared collection.
 // Single-threaded: every figure is one core.  Below 200k vertices every time
 // is the best of three runs.
 
@@ -28,6 +35,7 @@
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/function_property_map.hpp>
@@ -58,6 +66,15 @@ void line(const std::string& mesh, const Mesh& m, const std::string& stage, doub
               mesh.c_str(), std::size_t(num_vertices(m)), std::size_t(num_faces(m)), stage.c_str(), seconds,
               extra.c_str());
   std::fflush(stdout);
+}
+
+/// a / b as JSON (null when b is not a number: no OFF file to read with CGAL).
+std::string json_ratio(double a, double b)
+{
+  if(!std::isfinite(a / b)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", a / b);
+  return buf;
 }
 
 double stage(const std::vector<std::pair<std::string, double> >& timings, const std::string& name)
@@ -133,11 +150,11 @@ void benchmark(const std::string& name, const std::string& path)
   const auto refined = best_of(runs, [&] { return RS::enhanced_topological_skeleton(m); });
   const double curvature = stage(refined.timings, "curvature");
   const double recording = std::max(0., stage(refined.timings, "sweep") - stage(plain.timings, "sweep"));
-  const double refinement = stage(refined.timings, "constrictions") + recording;
+  const double refinement = stage(refined.timings, "refinement") + recording;
   line(name, m, "curvature", curvature);
   line(name, m, "refinement", refinement,
        ",\"contour_recording\":" + std::to_string(recording) +
-         ",\"constriction_stage\":" + std::to_string(stage(refined.timings, "constrictions")) +
+         ",\"constriction_stage\":" + std::to_string(stage(refined.timings, "refinement")) +
          ",\"constrictions\":" + std::to_string(refined.constrictions.size()) +
          ",\"parts\":" + std::to_string(num_vertices(refined.skeleton)));
 
@@ -157,13 +174,55 @@ void benchmark(const std::string& name, const std::string& path)
   for(int i = 0; i < runs; ++i) bgl = std::min(bgl, bgl_dijkstra(m, plain.feature_points));
   line(name, m, "baseline_bgl_dijkstra", bgl);
 
+  // Issue 10's goal: the whole refined method against CGAL's OFF reader plus
+  // one single-source edge Dijkstra, in the same run.
+  double cgal_read = std::numeric_limits<double>::quiet_NaN();
+  if(path.size() > 4 && path.compare(path.size() - 4, 4, ".off") == 0) {
+    cgal_read = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < runs; ++i) {
+      Mesh c;
+      const double t = now();
+      CGAL::IO::read_OFF(path, c);
+      cgal_read = std::min(cgal_read, now() - t);
+    }
+    line(name, m, "baseline_cgal_read_off", cgal_read);
+  }
+  double one_dijkstra = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < runs; ++i) {
+    const double t = now();
+    RS::internal::edge_dijkstra(a, std::vector<RS::Index>{0}, d);
+    one_dijkstra = std::min(one_dijkstra, now() - t);
+  }
+  line(name, m, "baseline_one_dijkstra", one_dijkstra);
+  auto wall = [&](auto&& run) {
+    double best = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < runs; ++i) {
+      const double t = now();
+      run();
+      best = std::min(best, now() - t);
+    }
+    return best;
+  };
+  const double refined_wall = read + wall([&] { RS::enhanced_topological_skeleton(m); });
+  namespace P = RS::parameters;
+  const double literal_wall = read + wall([&] {
+    RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                           .constriction_rule(RS::Constriction_rule::concavity)
+                                           .connected_parts(false));
+  });
+  line(name, m, "refined_pipeline", refined_wall);
+  line(name, m, "literal_refined_pipeline", literal_wall);
+  const double goal_baseline = cgal_read + one_dijkstra;
+
   const double n = double(num_vertices(m));
   std::printf("{\"bench\":\"pipeline_summary\",\"mesh\":\"%s\",\"V\":%zu,\"F\":%zu,\"sweep_over_dijkstra\":%.3f,"
               "\"refinement_over_sweep\":%.3f,\"curvature_over_sweep\":%.3f,\"pipeline_seconds\":%.4f,"
-              "\"pipeline_per_nlogn_ns\":%.3f,\"compute_per_nlogn_ns\":%.3f,\"bgl_over_array_dijkstra\":%.3f}\n",
+              "\"pipeline_per_nlogn_ns\":%.3f,\"compute_per_nlogn_ns\":%.3f,\"bgl_over_array_dijkstra\":%.3f,"
+              "\"refined_over_cgal_read_dijkstra\":%s,\"literal_refined_over_cgal_read_dijkstra\":%s}\n",
               name.c_str(), std::size_t(num_vertices(m)), std::size_t(num_faces(m)), sweep_graph / dijkstra,
               refinement / stage(plain.timings, "sweep"), curvature / stage(plain.timings, "sweep"), pipeline,
-              1e9 * pipeline / (n * std::log2(n)), 1e9 * (pipeline - read) / (n * std::log2(n)), bgl / dijkstra);
+              1e9 * pipeline / (n * std::log2(n)), 1e9 * (pipeline - read) / (n * std::log2(n)), bgl / dijkstra,
+              json_ratio(refined_wall, goal_baseline).c_str(), json_ratio(literal_wall, goal_baseline).c_str());
   std::fflush(stdout);
 }
 
@@ -172,10 +231,11 @@ void benchmark(const std::string& name, const std::string& path)
 int main(int argc, char** argv)
 {
   std::string shared = REEB_SKELETON_SHARED_DIR;
-  bool quick = false;
+  bool quick = false, stars_only = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--quick") quick = true;
+    else if(a == "--stars-only") stars_only = true;
     else shared = a;
   }
   RS::benchmark::print_build_line();
@@ -189,6 +249,7 @@ int main(int argc, char** argv)
     T::write_off(s, path);
     benchmark("star5_" + std::to_string(s.triangles.size() / 1000) + "k", path);
   }
+  if(stars_only) return 0;
   for(const char* category : {"articulated", "topology", "segmentation/off", "cad", "large"}) {
     const std::string dir = shared + "/" + category;
     for(const std::string& f : RS::benchmark::mesh_files_in(dir)) benchmark(std::string(category) + "/" + f, dir + "/" + f);

@@ -8,7 +8,12 @@
 //
 // Usage: segmentation_benchmark [SHARED_DIR [MODEL_ID...]]
 // SHARED_DIR defaults to the CMake cache variable REEB_SKELETON_SHARED_DIR.
-// Output: one JSON line per model and method, then a summary table.
+// Output: one JSON line per model and method, then a summary table.  Our
+// method runs twice: with the package's defaults ("tierny") and with the
+// paper's literal rules ("literal": 1-ring extrema, every strong concavity
+// minimum, the sweep's regions as they are).  Part counts are also given
+// against the median count of the humans' segmentations of the model.
+// Nothing here was tuned on these models.
 
 #include "benchmark_support.h"
 
@@ -156,7 +161,17 @@ struct Score
   double cd = 0., hd = 0., rm = 0., rf = 0., ri = 0., gce = 0., lce = 0.;
   double seconds = 0., cpu_seconds = 0.; // of the segmentation only, wall clock and process CPU
   int references = 0, cd_defined = 0;
+  double human_median_segments = 0.; // median part count of the model's human segmentations
 };
+
+double median_segment_count(const std::vector<std::vector<long> >& humans)
+{
+  std::vector<double> counts;
+  for(const auto& h : humans) counts.push_back(double(std::set<long>(h.begin(), h.end()).size()));
+  std::sort(counts.begin(), counts.end());
+  const std::size_t n = counts.size();
+  return n == 0 ? 0. : n % 2 ? counts[n / 2] : 0.5 * (counts[n / 2 - 1] + counts[n / 2]);
+}
 
 Score score(const Mesh& m, const std::vector<std::size_t>& labels, const std::vector<std::vector<long> >& humans)
 {
@@ -177,6 +192,7 @@ Score score(const Mesh& m, const std::vector<std::size_t>& labels, const std::ve
   s.references = int(humans.size());
   s.cd_defined = cd.n;
   s.segments = count_segments(labels);
+  s.human_median_segments = median_segment_count(humans);
   return s;
 }
 
@@ -187,6 +203,8 @@ void print_json(const Score& s)
             << ",\"hd\":" << number(s.hd) << ",\"rm\":" << number(s.rm) << ",\"rf\":" << number(s.rf)
             << ",\"ri_error\":" << number(s.ri) << ",\"gce\":" << number(s.gce) << ",\"lce\":" << number(s.lce)
             << ",\"seconds\":" << number(s.seconds) << ",\"cpu_seconds\":" << number(s.cpu_seconds)
+            << ",\"human_median_segments\":" << number(s.human_median_segments)
+            << ",\"segments_over_human_median\":" << number(double(s.segments) / s.human_median_segments)
             << ",\"references\":" << s.references
             << ",\"cd_defined\":" << s.cd_defined << "}" << std::endl;
 }
@@ -200,11 +218,13 @@ std::string cell(double x, int precision = 3)
 }
 
 void print_row(const std::string& model, const std::string& category, const std::string& method,
-               const std::string& segments, double cd, double hd, double ri, double gce, double lce, double seconds, double cpu_seconds)
+               const std::string& segments, double over_human, double cd, double hd, double ri, double gce, double lce,
+               double seconds, double cpu_seconds)
 {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "| %-9s | %-9s | %-6s | %8s | %6s | %6s | %6s | %6s | %6s | %8s | %8s |",
-                model.c_str(), category.c_str(), method.c_str(), segments.c_str(), cell(cd).c_str(),
+  char buf[300];
+  std::snprintf(buf, sizeof buf, "| %-9s | %-9s | %-7s | %8s | %7s | %6s | %6s | %6s | %6s | %6s | %8s | %8s |",
+                model.c_str(), category.c_str(), method.c_str(), segments.c_str(), cell(over_human, 2).c_str(),
+                cell(cd).c_str(),
                 cell(hd).c_str(), cell(ri).c_str(), cell(gce).c_str(), cell(lce).c_str(), cell(seconds, 2).c_str(),
                 cell(cpu_seconds, 2).c_str());
   std::cout << buf << "\n";
@@ -214,16 +234,21 @@ void print_average(const std::vector<Score>& scores, const std::string& label, c
                    bool articulated_only)
 {
   Mean segments, cd, hd, ri, gce, lce, seconds, cpu;
+  std::vector<double> over_human; // part count / the humans' median, per model
   int models = 0;
   for(const Score& s : scores) {
     if(s.method != method || (articulated_only && !is_articulated(s.category))) continue;
     ++models;
     segments.add(double(s.segments));
+    if(s.human_median_segments > 0.) over_human.push_back(double(s.segments) / s.human_median_segments);
     cd.add(s.cd), hd.add(s.hd), ri.add(s.ri), gce.add(s.gce), lce.add(s.lce), seconds.add(s.seconds);
     cpu.add(s.cpu_seconds);
   }
   if(models == 0) return;
-  print_row(label, std::to_string(models) + " models", method, cell(segments.value(), 1), cd.value(), hd.value(),
+  std::sort(over_human.begin(), over_human.end());
+  const double median_over_human = over_human.empty() ? std::nan("") : over_human[over_human.size() / 2];
+  print_row(label, std::to_string(models) + " models", method, cell(segments.value(), 1), median_over_human,
+            cd.value(), hd.value(),
             ri.value(), gce.value(), lce.value(), seconds.value(), cpu.value());
 }
 
@@ -295,18 +320,27 @@ int main(int argc, char** argv)
       continue;
     }
 
-    // (a) our method: the part map of the enhanced topological skeleton.
-    try {
-      const Stopwatch watch;
-      const auto r = RS::enhanced_topological_skeleton(m);
-      const std::pair<double, double> t = watch.seconds();
-      Score s = score(m, r.face_node, humans);
-      s.model = model, s.category = category, s.method = "tierny", s.seconds = t.first, s.cpu_seconds = t.second;
-      print_json(s);
-      scores.push_back(s);
-    } catch(const std::exception& e) {
-      std::cout << "{\"bench\":\"segmentation\",\"model\":\"" << model << "\",\"method\":\"tierny\",\"error\":\""
-                << RS::benchmark::json_escape(e.what()) << "\"}" << std::endl;
+    // (a) our method: the part map of the enhanced topological skeleton,
+    // with the package's defaults, then with the paper's literal rules.
+    for(const bool literal : {false, true}) {
+      const char* method = literal ? "literal" : "tierny";
+      try {
+        namespace P = RS::parameters;
+        const Stopwatch watch;
+        const auto r = literal ? RS::enhanced_topological_skeleton(
+                                   m, P::extrema_rule(RS::Extrema_rule::literal)
+                                        .constriction_rule(RS::Constriction_rule::concavity)
+                                        .connected_parts(false))
+                               : RS::enhanced_topological_skeleton(m);
+        const std::pair<double, double> t = watch.seconds();
+        Score s = score(m, r.face_node, humans);
+        s.model = model, s.category = category, s.method = method, s.seconds = t.first, s.cpu_seconds = t.second;
+        print_json(s);
+        scores.push_back(s);
+      } catch(const std::exception& e) {
+        std::cout << "{\"bench\":\"segmentation\",\"model\":\"" << model << "\",\"method\":\"" << method
+                  << "\",\"error\":\"" << RS::benchmark::json_escape(e.what()) << "\"}" << std::endl;
+      }
     }
 
     // (b) the peer: CGAL's Shape Diameter Function segmentation, default parameters.
@@ -349,6 +383,7 @@ int main(int argc, char** argv)
       s.gce = gce.value(), s.lce = lce.value();
       s.segments = std::size_t(std::lround(segments.value()));
       s.references = int(humans.size());
+      s.human_median_segments = median_segment_count(humans);
       s.model = model, s.category = category, s.method = "human";
       s.seconds = s.cpu_seconds = std::nan("");
       print_json(s);
@@ -359,15 +394,20 @@ int main(int argc, char** argv)
   // Summary: per model, then averages per method (CD over the models where it is defined).
   std::cout << "\nMetrics averaged over the human segmentations of each model (lower is better; "
                "RI = 1 - Rand index):\n\n";
-  std::cout << "| model     | category  | method | segments |   CD   |   HD   |   RI   |  GCE   |  LCE   |  wall s  |  CPU s   |\n";
-  std::cout << "|-----------|-----------|--------|----------|--------|--------|--------|--------|--------|----------|----------|\n";
+  std::cout << "| model     | category  | method  | segments | /humans |   CD   |   HD   |   RI   |  GCE   |  LCE   |  wall s  |  CPU s   |\n";
+  std::cout << "|-----------|-----------|---------|----------|---------|--------|--------|--------|--------|--------|----------|----------|\n";
   for(const Score& s : scores)
-    print_row(s.model, s.category, s.method, std::to_string(s.segments), s.cd, s.hd, s.ri, s.gce, s.lce, s.seconds,
-              s.cpu_seconds);
-  const std::array<const char*, 3> methods = {"tierny", "sdf", "human"};
+    print_row(s.model, s.category, s.method, std::to_string(s.segments),
+              s.human_median_segments > 0. ? double(s.segments) / s.human_median_segments : std::nan(""), s.cd, s.hd,
+              s.ri, s.gce, s.lce, s.seconds, s.cpu_seconds);
+  const std::array<const char*, 4> methods = {"tierny", "literal", "sdf", "human"};
   for(const char* method : methods) print_average(scores, "all", method, false);
   for(const char* method : methods) print_average(scores, "artic.", method, true);
-  std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map, sdf = "
+  std::cout << "\n/humans: part count over the median part count of the model's human segmentations (in the "
+               "averages: the median of that ratio over the models)\n";
+  std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map (the package's defaults), literal = the "
+               "same with the paper's rules (extrema_rule literal, constriction_rule concavity, connected_parts "
+               "false), sdf = "
                "CGAL::segmentation_via_sdf_values() with default parameters, human = each human "
                "segmentation against the other humans of the model (leave one out; seconds not measured)\n";
   std::cout << "articulated categories: human, hand, fourleg, octopus, ant, teddy, armadillo, plier\n";

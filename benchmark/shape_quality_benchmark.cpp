@@ -9,25 +9,30 @@
 //
 //   shape_quality_benchmark [--split tune|test] [--seeds N] [--families a,b,...]
 //                           [--variants clean,noise0.2,...] [--faces F]
-//                           [--compositions] [--exact-max-vertices N] [--dump DIR]
-//                           [--from DIR] [--generate-only]
+//                           [--rules defaults|literal|both] [--compositions]
+//                           [--exact-max-vertices N] [--dump DIR] [--from DIR] [--generate-only]
 //
 // `--split`: the seeds (tune: 1000.., test: 5000..); thresholds are chosen on
 // `tune` and the scores reported on `test` (default).  `--seeds`: shapes per
 // family (default 4).  `--faces`: target faces of the clean meshes (16000).
 // `--dump DIR` writes every instance (`write_instance`); `--from DIR` reads
 // them back instead of generating them (same seeds and variants);
-// `--generate-only` stops after generating (and dumping).
+// `--generate-only` stops after generating (and dumping).  `--rules`: the
+// rules the two methods run with (default both, one row each): `defaults`
+// are the package's (persistent extrema, narrowing constrictions, scale-disc
+// Tailor regions, connected parts), `literal` the papers' (1-ring extrema,
+// every strong concavity minimum, components of the largest Tailor angle
+// above the threshold, the sweep's regions as they are).
 //
 // Default run, per shape and variant, one JSON line
-//   {"bench":"shape_quality","family":...,"seed":...,"variant":...,"V":...,"F":...,
+//   {"bench":"shape_quality","rules":...,"family":...,"seed":...,"variant":...,"V":...,"F":...,
 //    "tips":...,"expected_points":...,"points":...,"points_on_tips":...,
 //    "reeb_nodes":...,"parts":...,"necks":...,"constrictions":...,"constriction_tp":...,
 //    "constriction_fp":...,"constriction_neutral":...,"split_parts":...,"stray_faces":...,
 //    "ring_regions":...,"ring_leaves":...,"ring_split_parts":...,"seconds":{...}}
 // for the main method (enhanced_topological_skeleton, refined, its defaults)
 // and the affine-invariant method (affine_invariant_skeleton, its defaults),
-// then markdown tables by variant group and by family.
+// then markdown tables by variant group and by family, per rule set.
 //
 // `--compositions`: instead, every composition of feature points (crossed |
 // tailor) x distance (dijkstra | heat | exact | ring) x graph (contours |
@@ -89,7 +94,7 @@ std::string group_of(const std::string& variant)
 /// Everything measured on one instance.
 struct Row
 {
-  std::string family, variant;
+  std::string rules, family, variant;
   std::uint32_t seed = 0;
   std::size_t vertices = 0, faces = 0;
   T::Tip_score tips;
@@ -107,15 +112,20 @@ std::vector<K::Point_3> feature_positions(const Mesh& m, const Result& r)
   return p;
 }
 
-Row measure(const T::Shape_instance& s)
+Row measure(const T::Shape_instance& s, bool literal)
 {
+  namespace P = RS::parameters;
   Row row;
+  row.rules = literal ? "literal" : "defaults";
   row.family = s.truth.family, row.variant = s.variant, row.seed = s.truth.seed;
   const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
   row.vertices = num_vertices(m), row.faces = num_faces(m);
 
   Clock::time_point t = Clock::now();
-  const auto r = RS::enhanced_topological_skeleton(m);
+  const auto r = literal ? RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                                  .constriction_rule(RS::Constriction_rule::concavity)
+                                                                  .connected_parts(false))
+                         : RS::enhanced_topological_skeleton(m);
   row.seconds_tierny = seconds_since(t);
   row.tips = T::score_tips(s, feature_positions(m, r));
   std::vector<K::Point_3> detections;
@@ -126,7 +136,9 @@ Row measure(const T::Shape_instance& s)
   row.nodes = num_vertices(r.skeleton);
 
   t = Clock::now();
-  const auto a = RS::affine_invariant_skeleton(m);
+  const auto a = literal ? RS::affine_invariant_skeleton(
+                             m, P::feature_region_rule(RS::Feature_region_rule::components).connected_parts(false))
+                         : RS::affine_invariant_skeleton(m);
   row.seconds_mortara = seconds_since(t);
   row.ring_regions = a.feature_points.size();
   row.ring_leaves = RS::leaves(a.skeleton).size();
@@ -136,13 +148,13 @@ Row measure(const T::Shape_instance& s)
 
 void print_row(const Row& r)
 {
-  std::printf("{\"bench\":\"shape_quality\",\"family\":\"%s\",\"seed\":%u,\"variant\":\"%s\",\"V\":%zu,\"F\":%zu,"
+  std::printf("{\"bench\":\"shape_quality\",\"rules\":\"%s\",\"family\":\"%s\",\"seed\":%u,\"variant\":\"%s\",\"V\":%zu,\"F\":%zu,"
               "\"tips\":%zu,\"expected_points\":%zu,\"points\":%zu,\"points_on_tips\":%zu,\"reeb_nodes\":%zu,"
               "\"parts\":%zu,\"necks\":%zu,\"constrictions\":%zu,\"constriction_tp\":%zu,\"constriction_fp\":%zu,"
               "\"constriction_neutral\":%zu,\"split_parts\":%zu,\"stray_faces\":%zu,\"ring_regions\":%zu,"
               "\"ring_leaves\":%zu,\"ring_split_parts\":%zu,\"ring_stray_faces\":%zu,"
               "\"seconds\":{\"tierny\":%.4f,\"mortara\":%.4f}}\n",
-              r.family.c_str(), r.seed, r.variant.c_str(), r.vertices, r.faces, r.tips.tips, r.tips.expected,
+              r.rules.c_str(), r.family.c_str(), r.seed, r.variant.c_str(), r.vertices, r.faces, r.tips.tips, r.tips.expected,
               r.tips.points, r.tips.matched, r.reeb_nodes, r.nodes, r.necks.necks, r.necks.detections,
               r.necks.true_positives, r.necks.false_positives, r.necks.neutral, r.parts.split_labels,
               r.parts.stray_faces, r.ring_regions, r.ring_leaves, r.ring_parts.split_labels,
@@ -209,8 +221,12 @@ std::string range_of(std::vector<double> v)
   return buf;
 }
 
-void print_tables(const std::vector<Row>& rows)
+void print_tables(const std::vector<Row>& all_rows, const std::string& rules)
 {
+  std::vector<Row> rows;
+  for(const Row& r : all_rows)
+    if(r.rules == rules) rows.push_back(r);
+  if(rows.empty()) return;
   std::map<std::string, const Row*> clean; // family/seed -> clean row
   for(const Row& r : rows)
     if(r.variant == "clean") clean[r.family + "/" + std::to_string(r.seed)] = &r;
@@ -240,7 +256,9 @@ void print_tables(const std::vector<Row>& rows)
                 pct(t.ring_exact, t.with_tips).c_str(), pct(t.regions_exact, t.with_tips).c_str(),
                 pct(t.ring_connected, t.n).c_str());
   };
-  std::printf("\nBy variant (main method with its defaults; ring = affine-invariant method with its defaults)\n\n");
+  std::printf("\n## Rules: %s\n\nBy variant (main method, refined; ring = affine-invariant method; %s)\n\n",
+              rules.c_str(),
+              rules == "literal" ? "the papers' literal rules" : "the package's defaults");
   std::printf(header, "variant");
   for(const char* g : {"clean", "rigid", "noisy", "re-meshed"})
     if(by_group.count(g)) line(g, by_group[g]);
@@ -248,7 +266,7 @@ void print_tables(const std::vector<Row>& rows)
   if(by_group.count("rigid"))
     std::printf("\nrigid motion + scale: %zu of %zu shapes give the same counts as the clean mesh\n",
                 by_group["rigid"].rigid_same, by_group["rigid"].rigid_n);
-  std::printf("\nBy family (all variants)\n\n");
+  std::printf("\nBy family (all variants; %s)\n\n", rules.c_str());
   std::printf(header, "family");
   for(const auto& f : by_family) line(f.first, f.second);
   std::fflush(stdout);
@@ -356,7 +374,7 @@ void dump(const T::Shape_instance& s, const std::string& dir)
 
 int main(int argc, char** argv)
 {
-  std::string split = "test", dump_dir, from_dir;
+  std::string split = "test", dump_dir, from_dir, rules = "both";
   std::size_t seeds = 4, exact_max = 12000;
   double faces = 16000.;
   bool compositions = false, generate_only = false;
@@ -377,6 +395,7 @@ int main(int argc, char** argv)
     else if(a == "--variants") variants = split_list(value());
     else if(a == "--faces") faces = std::stod(value());
     else if(a == "--compositions") compositions = true;
+    else if(a == "--rules") rules = value();
     else if(a == "--exact-max-vertices") exact_max = std::stoul(value());
     else if(a == "--dump") dump_dir = value();
     else if(a == "--from") from_dir = value();
@@ -386,6 +405,10 @@ int main(int argc, char** argv)
       return 2;
     }
   }
+  if(rules != "defaults" && rules != "literal" && rules != "both") {
+    std::fprintf(stderr, "shape_quality_benchmark: --rules is defaults, literal or both\n");
+    return 2;
+  }
   if(split != "tune" && split != "test") {
     std::fprintf(stderr, "shape_quality_benchmark: --split is tune or test\n");
     return 2;
@@ -393,8 +416,9 @@ int main(int argc, char** argv)
   if(compositions && !std::count(argv + 1, argv + argc, std::string("--variants")))
     variants = {"clean", "noise0.2", "coarse"};
   RS::benchmark::print_build_line();
-  std::printf("{\"bench\":\"shape_quality_setup\",\"split\":\"%s\",\"seeds_per_family\":%zu,\"target_faces\":%.0f}\n",
-              split.c_str(), seeds, faces);
+  std::printf("{\"bench\":\"shape_quality_setup\",\"split\":\"%s\",\"rules\":\"%s\",\"seeds_per_family\":%zu,"
+              "\"target_faces\":%.0f}\n",
+              split.c_str(), rules.c_str(), seeds, faces);
 
   std::vector<Row> rows;
   std::vector<Composition_row> composition_rows;
@@ -441,13 +465,17 @@ int main(int argc, char** argv)
           run_compositions(s, exact_max, composition_rows);
           continue;
         }
-        rows.push_back(measure(s));
-        print_row(rows.back());
+        for(const char* set : {"defaults", "literal"}) {
+          if(rules != "both" && rules != set) continue;
+          rows.push_back(measure(s, std::string(set) == "literal"));
+          print_row(rows.back());
+        }
         std::printf("{\"bench\":\"shape_quality_generation\",\"family\":\"%s\",\"seed\":%u,\"variant\":\"%s\","
                     "\"seconds\":%.3f}\n",
                     family.c_str(), seed, vname.c_str(), variant_seconds);
       }
     }
   if(compositions) print_composition_table(composition_rows, families);
-  else print_tables(rows);
+  else
+    for(const char* set : {"defaults", "literal"}) print_tables(rows, set);
 }

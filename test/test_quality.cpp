@@ -27,6 +27,7 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -254,4 +255,46 @@ TEST_CASE("Components are independent: feature points of a union are those of ea
   std::sort(got.begin(), got.end());
   CHECK(got == expected);
   CHECK(fa.size() == a.truth.tips.size());
+}
+
+TEST_CASE("Scale: the new rules and the paper's give the same answers at any scale a double holds",
+          "[quality][invariance][scale]")
+{
+  namespace P = RS::parameters;
+  const T::Shape_instance& s = instance("hand", 9001u, T::Shape_variant::clean);
+  auto scaled = [&](double f) {
+    T::Soup c = s.soup;
+    for(auto& p : c.points) p = K::Point_3(f * p.x(), f * p.y(), f * p.z());
+    return T::soup_to_mesh<Mesh>(c);
+  };
+  // What a user reads first: the counts, and the parts themselves.
+  auto run = [](const Mesh& m, bool literal) {
+    const auto t = literal ? RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                                    .constriction_rule(RS::Constriction_rule::concavity)
+                                                                    .connected_parts(false))
+                           : RS::enhanced_topological_skeleton(m);
+    const auto a = literal ? RS::affine_invariant_skeleton(
+                               m, P::feature_region_rule(RS::Feature_region_rule::components).connected_parts(false))
+                           : RS::affine_invariant_skeleton(m);
+    return std::make_tuple(t.feature_points.size(), t.constrictions.size(), num_vertices(t.skeleton), t.face_node,
+                           a.feature_points.size(), num_vertices(a.skeleton), a.face_node);
+  };
+  const Mesh reference = T::soup_to_mesh<Mesh>(s.soup);
+  for(const bool literal : {false, true}) {
+    const auto expected = run(reference, literal);
+    CHECK(std::get<1>(expected) > 0); // the hand has necks: the refinement is exercised
+    for(const double f : {std::ldexp(1., -530), 3.7e-160, 1e300}) {
+      INFO((literal ? "literal" : "defaults") << " rules, scale " << f);
+      const auto got = run(scaled(f), literal);
+      CHECK(std::get<0>(got) == std::get<0>(expected));
+      CHECK(std::get<1>(got) == std::get<1>(expected));
+      CHECK(std::get<2>(got) == std::get<2>(expected));
+      CHECK(std::get<4>(got) == std::get<4>(expected));
+      CHECK(std::get<5>(got) == std::get<5>(expected));
+      if(std::ldexp(1., std::ilogb(f)) == f) { // a power of two: bit for bit the same parts
+        CHECK(std::get<3>(got) == std::get<3>(expected));
+        CHECK(std::get<6>(got) == std::get<6>(expected));
+      }
+    }
+  }
 }
