@@ -194,21 +194,26 @@ void benchmark(const std::string& name, const std::string& path)
     one_dijkstra = std::min(one_dijkstra, now() - t);
   }
   line(name, m, "baseline_one_dijkstra", one_dijkstra);
-  auto wall = [&](auto&& run) {
+  // Wall clock of the whole call (best of `runs`); its stages as the
+  // fastest run gave them, prefixed by the rule set.
+  auto wall = [&](const std::string& prefix, auto&& run) {
     double best = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<std::string, double> > timings;
     for(int i = 0; i < runs; ++i) {
       const double t = now();
-      run();
-      best = std::min(best, now() - t);
+      const auto r = run();
+      const double w = now() - t;
+      if(w < best) best = w, timings = r.timings;
     }
+    for(const auto& t : timings) line(name, m, prefix + t.first, t.second);
     return best;
   };
-  const double refined_wall = read + wall([&] { RS::enhanced_topological_skeleton(m); });
+  const double refined_wall = read + wall("refined_", [&] { return RS::enhanced_topological_skeleton(m); });
   namespace P = RS::parameters;
-  const double literal_wall = read + wall([&] {
-    RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
-                                           .constriction_rule(RS::Constriction_rule::concavity)
-                                           .connected_parts(false));
+  const double literal_wall = read + wall("literal_", [&] {
+    return RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                  .constriction_rule(RS::Constriction_rule::concavity)
+                                                  .connected_parts(false));
   });
   line(name, m, "refined_pipeline", refined_wall);
   line(name, m, "literal_refined_pipeline", literal_wall);

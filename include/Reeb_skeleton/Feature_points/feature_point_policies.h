@@ -72,7 +72,7 @@ private:
 
 /// \ingroup PkgReebSkeletonFeaturePoints
 /// How `Curvature_region_features` with Tailor's curvature forms its regions
-/// (named parameter `feature_region_rule`, program option `--regions`).
+/// (named parameter `feature_region_rule`, program option `--region-rule`).
 enum class Feature_region_rule {
   /// Connected components of the vertices whose largest Tailor angle over
   /// the radii exceeds the threshold (Mortara and Patane as written, SPEC

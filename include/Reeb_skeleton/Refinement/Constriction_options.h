@@ -17,7 +17,7 @@ namespace Reeb_skeleton {
 
 /// \ingroup PkgReebSkeletonRefinement
 /// Which strong minima of the concavity curves are constrictions (named
-/// parameter `constriction_rule`, program option `--constrictions`).
+/// parameter `constriction_rule`, program option `--constriction-rule`).
 enum class Constriction_rule {
   /// Every strong minimum of the filtered concavity that passes the depth,
   /// prominence, scaled-depth and part-size tests, accepted left to right
