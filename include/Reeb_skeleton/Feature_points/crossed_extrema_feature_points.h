@@ -15,8 +15,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -115,14 +118,14 @@ inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const
 /// persistence f(maximum) - f(s).  Per real vertex: the persistence of the
 /// maximum whose plateau (the vertices of its value connected to it when it
 /// is born) holds the vertex, +infinity for the highest maximum of each
-/// connected component, 0 for every other vertex.  O(n log n).
-inline std::vector<double> maximum_persistence(const Mesh_arrays& a, const std::vector<double>& f)
+/// connected component, 0 for every other vertex.  `order`: the real
+/// vertices by decreasing f, ties by increasing index (`decreasing_order`).
+/// O(n) after the sort.
+inline std::vector<double> maximum_persistence(const Mesh_arrays& a, const std::vector<double>& f,
+                                               const std::vector<Mesh_arrays::index>& order)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
-  std::vector<index> order(n);
-  for(index v = 0; v < n; ++v) order[v] = v;
-  std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] > f[y] : x < y; });
   std::vector<index> parent(n, -1), peak(n, -1), plateau(n, -1);
   auto find = [&](index x) {
     while(parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -164,6 +167,38 @@ inline std::vector<double> maximum_persistence(const Mesh_arrays& a, const std::
   return out;
 }
 
+/// The real vertices by decreasing `f`, ties by increasing index.  The
+/// values are sorted with their indices, not through them: the indirect
+/// comparison reads f at random and was most of the cost on 500k vertices.
+inline std::vector<Mesh_arrays::index> decreasing_order(const Mesh_arrays& a, const std::vector<double>& f)
+{
+  typedef Mesh_arrays::index index;
+  const index n = a.number_of_real_vertices;
+  std::vector<std::pair<double, index> > key(static_cast<std::size_t>(n));
+  for(index v = 0; v < n; ++v) key[std::size_t(v)] = {f[std::size_t(v)], v};
+  std::sort(key.begin(), key.end(), [](const std::pair<double, index>& x, const std::pair<double, index>& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  std::vector<index> order(static_cast<std::size_t>(n));
+  for(std::size_t i = 0; i < key.size(); ++i) order[i] = key[i].second;
+  return order;
+}
+
+/// The order of `decreasing_order` for -f, from that of f without a second
+/// sort: reversed, then each run of equal values put back in increasing index.
+inline std::vector<Mesh_arrays::index> reversed_order(const std::vector<double>& f,
+                                                      const std::vector<Mesh_arrays::index>& order)
+{
+  std::vector<Mesh_arrays::index> r(order.rbegin(), order.rend());
+  for(std::size_t i = 0; i < r.size();) {
+    std::size_t j = i + 1;
+    while(j < r.size() && f[std::size_t(r[j])] == f[std::size_t(r[i])]) ++j;
+    std::reverse(r.begin() + std::ptrdiff_t(i), r.begin() + std::ptrdiff_t(j));
+    i = j;
+  }
+  return r;
+}
+
 /// The local extrema of `local_extrema()` whose persistence (as a maximum
 /// of f, or as a maximum of -f for a minimum) is at least `threshold`:
 /// a bump of the surface makes a maximum of a distance function that dies
@@ -173,10 +208,11 @@ inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, 
                                                           double threshold)
 {
   typedef Mesh_arrays::index index;
-  const std::vector<double> up = maximum_persistence(a, f);
+  const std::vector<index> order = decreasing_order(a, f);
+  const std::vector<double> up = maximum_persistence(a, f, order);
   std::vector<double> minus(f.size());
   for(std::size_t i = 0; i < f.size(); ++i) minus[i] = -f[i];
-  const std::vector<double> down = maximum_persistence(a, minus);
+  const std::vector<double> down = maximum_persistence(a, minus, reversed_order(f, order));
   std::vector<index> e;
   for(index v : local_extrema(a, f))
     if(up[v] >= threshold || down[v] >= threshold) e.push_back(v);
