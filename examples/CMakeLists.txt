@@ -20,3 +20,6 @@ reeb_skeleton_add_example(classify_features_sm)
 reeb_skeleton_add_example(classify_features_polyhedron)
 reeb_skeleton_add_example(edit_prong)
 reeb_skeleton_add_example(edit_ridge)
+# The kinematic Reeb graph of the horse gallop (shared data; the project's cat without it).
+reeb_skeleton_add_example(kinematic_horse_gallop)
+target_compile_definitions(kinematic_horse_gallop PRIVATE REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}")

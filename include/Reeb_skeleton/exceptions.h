@@ -26,7 +26,8 @@ enum class Input_problem {
   non_orientable,        ///< faces that no choice of orientations makes consistent (Moebius strip)
   invalid_parameter,     ///< a parameter out of its domain (e.g. epsilon <= 0)
   non_finite_value,      ///< NaN or infinite value in a user's vertex function or a policy's output
-  too_large              ///< more vertices or halfedges than the package's 32-bit indices hold
+  too_large,             ///< more vertices or halfedges than the package's 32-bit indices hold
+  different_connectivity ///< a frame of a mesh sequence whose faces differ from the first frame's
 };
 
 /// Short stable name of a problem, used in messages and in the CLI's output.
@@ -45,6 +46,7 @@ inline const char* to_string(Input_problem p)
     case Input_problem::invalid_parameter:     return "invalid parameter";
     case Input_problem::non_finite_value:      return "non-finite value";
     case Input_problem::too_large:             return "mesh too large";
+    case Input_problem::different_connectivity: return "different connectivity";
   }
   return "unknown problem";
 }
