@@ -43,6 +43,7 @@ reeb_skeleton_add_test(test_constrictions test_constrictions.cpp)
 reeb_skeleton_add_test(test_affine_invariant test_affine_invariant.cpp)
 reeb_skeleton_add_test(test_fs_metric test_fs_metric.cpp)
 reeb_skeleton_add_test(test_features test_features.cpp)
+reeb_skeleton_add_test(test_quality test_quality.cpp)
 # The Princeton measures are benchmark code (benchmark/segmentation_metrics.h).
 reeb_skeleton_add_test(test_segmentation_metrics ${PROJECT_SOURCE_DIR}/benchmark/test_segmentation_metrics.cpp)
 target_include_directories(test_segmentation_metrics PRIVATE ${PROJECT_SOURCE_DIR}/benchmark)

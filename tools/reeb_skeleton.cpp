@@ -120,6 +120,11 @@ Composition composition_of(const Options& o)
   c.fs_weight = o.fs_weight;
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
+  c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
+  c.constrictions =
+    o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
+  c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
+  c.connected_parts = o.connected_parts;
   return c.resolved();
 }
 
@@ -130,10 +135,14 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   auto note = [&](const char* option, const std::string& why) {
     if(o.was_given(option)) notes.push_back(std::string(option) + " is ignored: " + why);
   };
-  if(c.features != "crossed") note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
+  if(c.features != "crossed") {
+    note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
+    note("--extrema", "features " + c.features + " do not use it (crossed extrema do)");
+  }
   if(c.features != "tailor") {
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
+    note("--region-rule", "features " + c.features + " do not use it (tailor does)");
   }
   if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
   if(c.distance != "diffusion") note("--eigenpairs", "distance " + c.distance + " does not use them (diffusion does)");
@@ -143,6 +152,7 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   }
   if(!c.refine && c.method != "kinematic") {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
+    note("--constriction-rule", "the skeleton is not refined at constrictions (see --refine)");
     note("--concavity", "concavity curves come from the refinement, which is off (see --refine)");
   }
   return notes;

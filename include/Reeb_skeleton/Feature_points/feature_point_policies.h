@@ -29,40 +29,69 @@ namespace Reeb_skeleton {
 /// \ingroup PkgReebSkeletonFeaturePoints
 /// Tierny et al.'s crossed extrema of the distances from the two ends of the
 /// geodesic diameter (`crossed_extrema_feature_points()`), measured with the
-/// method's distance policy.
+/// method's distance policy.  `rule` chooses the extrema the rule starts
+/// from: `Extrema_rule::persistent` (default) keeps those of topological
+/// persistence at least `persistence` (a fraction of the largest distance;
+/// negative: 0.2 `epsilon`), `Extrema_rule::literal` every 1-ring extremum as
+/// in the paper (doc/shape_quality.md).
 class Crossed_extrema_features
 {
 public:
-  explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8)
-    : epsilon_(epsilon), iterations_(diameter_iterations)
+  explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8,
+                                    Extrema_rule rule = Extrema_rule::persistent, double persistence = -1.)
+    : epsilon_(epsilon), iterations_(diameter_iterations), rule_(rule), persistence_(persistence)
   {
     internal::check_epsilon(epsilon);
     internal::check_diameter_iterations(diameter_iterations);
+    internal::check_persistence(persistence);
   }
 
   template <class TriangleMesh, class Distance>
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance& distance) const
   {
     return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
-                                                distance, epsilon_, iterations_)
+                                                distance, epsilon_, iterations_, rule_, persistence_)
       .points;
   }
 
   double epsilon() const { return epsilon_; }
   int diameter_iterations() const { return iterations_; }
+  Extrema_rule extrema_rule() const { return rule_; }
+  /// The persistence threshold in effect.
+  double extrema_persistence() const
+  {
+    return persistence_ < 0. ? internal::default_persistence_factor * epsilon_ : persistence_;
+  }
 
 private:
   double epsilon_;
   int iterations_;
+  Extrema_rule rule_;
+  double persistence_;
+};
+
+/// \ingroup PkgReebSkeletonFeaturePoints
+/// How `Curvature_region_features` with Tailor's curvature forms its regions
+/// (named parameter `feature_region_rule`, program option `--region-rule`).
+enum class Feature_region_rule {
+  /// Connected components of the vertices whose largest Tailor angle over
+  /// the radii exceeds the threshold (Mortara and Patane as written, SPEC
+  /// 2.2), default radii `Tailor_curvature::default_radii()`.
+  components,
+  /// Per radius, the high-curvature components that are topological discs
+  /// (caps), united over the radii (`internal::scale_disc_regions`), default
+  /// radii `Curvature_region_features<>::default_disc_radii()` (default).
+  scale_discs
 };
 
 /// \ingroup PkgReebSkeletonFeaturePoints
 /// Mortara and Patane's high-curvature regions (`curvature_feature_points()`):
-/// one representative per connected region of vertices whose curvature
-/// exceeds a threshold.  With `CurvaturePolicy = void` the curvature is
-/// Tailor's, built on the method's mesh; otherwise it is the given
-/// `VertexCurvaturePolicy`, bound to the same mesh.  The method's distance
-/// policy is not used.
+/// one representative per connected region of high curvature.  With
+/// `CurvaturePolicy = void` the curvature is Tailor's, built on the method's
+/// mesh, and the regions follow `Feature_region_rule`; otherwise the
+/// regions are the components of the given `VertexCurvaturePolicy` (bound to
+/// the same mesh) above a threshold.  The method's distance policy is not
+/// used.
 template <class CurvaturePolicy = void>
 class Curvature_region_features
 {
@@ -72,22 +101,30 @@ class Curvature_region_features
   typedef const Policy_type* Policy_pointer;
 
 public:
+  /// Radii of the `scale_discs` rule, relative to the reference length of
+  /// `Tailor_curvature`: {0.06, 0.09, 0.12}, about the thickness of the
+  /// limbs of articulated shapes (doc/shape_quality.md).
+  static std::vector<double> default_disc_radii() { return {0.06, 0.09, 0.12}; }
+
   /// Tailor curvature at `relative_radii` (fractions of the mesh's reference
-  /// length; default `Tailor_curvature::default_radii()`), regions above
-  /// `threshold` (default `Tailor_curvature::default_threshold()`, 0.75 pi).
+  /// length; empty: the rule's default), regions above `threshold` (default
+  /// `Tailor_curvature::default_threshold()`, 0.75 pi), formed by `rule`.
   explicit Curvature_region_features(std::vector<double> relative_radii = {},
-                                     std::optional<double> threshold = std::nullopt)
-    : radii_(std::move(relative_radii)), threshold_(threshold), policy_(nullptr)
+                                     std::optional<double> threshold = std::nullopt,
+                                     Feature_region_rule rule = Feature_region_rule::scale_discs)
+    : radii_(std::move(relative_radii)), threshold_(threshold), rule_(rule), policy_(nullptr)
   {
     static_assert(std::is_void<CurvaturePolicy>::value, "give the curvature policy and a threshold");
   }
 
   /// Regions where `policy` (kept by reference) exceeds `threshold`.
   Curvature_region_features(const Policy_type& policy, double threshold)
-    : threshold_(threshold), policy_(&policy)
+    : threshold_(threshold), rule_(Feature_region_rule::components), policy_(&policy)
   {
     static_assert(!std::is_void<CurvaturePolicy>::value, "give a radius set and a threshold");
   }
+
+  Feature_region_rule rule() const { return rule_; }
 
   template <class TriangleMesh, class Distance>
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance&) const
@@ -96,10 +133,24 @@ public:
     double threshold;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       typedef Tailor_curvature<TriangleMesh> Tailor;
+      threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
+      if(rule_ == Feature_region_rule::scale_discs) {
+        const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? default_disc_radii() : radii_, -1.,
+                            1);
+        std::vector<std::vector<double> > theta;
+        tailor.angles(theta);
+        // The regions are measured on the normalised arrays: radii in their unit
+        // (times the power of two Mesh_arrays::scale, exactly).
+        std::vector<double> radii = tailor.radii();
+        for(double& r : radii) r *= mesh.arrays().scale;
+        const std::vector<char> high =
+          internal::scale_disc_regions(mesh.arrays(), tailor.triangles(), theta, radii, threshold);
+        k.assign(high.begin(), high.end());
+        return internal::curvature_regions(mesh.arrays(), k, 0.5).representative;
+      }
       const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? Tailor::default_radii() : radii_,
                           -1., 1);
       k = internal::checked_curvature(mesh, tailor);
-      threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
     } else {
       k = internal::checked_curvature(mesh, *policy_);
       threshold = *threshold_;
@@ -110,6 +161,7 @@ public:
 private:
   std::vector<double> radii_;
   std::optional<double> threshold_;
+  Feature_region_rule rule_;
   Policy_pointer policy_;
 };
 

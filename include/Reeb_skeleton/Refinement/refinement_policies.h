@@ -82,13 +82,31 @@ public:
     r.record_contours = true;
     // The analysis runs in the arrays' normalised unit (Mesh_arrays::scale),
     // where curvatures stay finite at any input scale.
+    const std::size_t passes = options_.curvature_smoothing;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
       // The mesh's arrays were built from the same vertex point map: reuse them.
-      r.contour_scalar = Gaussian_curvature<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_values();
+      const Gaussian_curvature<TriangleMesh> gaussian(mesh.mesh(), mesh.shared_arrays());
+      if(passes == 0) {
+        r.contour_scalar = gaussian.normalised_values();
+      } else {
+        // Smooth the angle defects and the mixed areas with the same
+        // operator and divide: the ratio of two local integrals, so that by
+        // Gauss-Bonnet the noise cancels (a mean of the density K itself is
+        // biased: its noise is skewed towards the peaks).  The defects are
+        // unitless and the areas those of the normalised arrays.
+        std::vector<double> defect = gaussian.angle_defect_values();
+        std::vector<double> area = internal::vertex_geometry(gaussian.arrays(), gaussian.triangles()).mixed_area;
+        internal::smooth_over_rings(mesh.arrays(), defect, passes);
+        internal::smooth_over_rings(mesh.arrays(), area, passes);
+        r.contour_scalar.resize(defect.size());
+        for(std::size_t v = 0; v < defect.size(); ++v) r.contour_scalar[v] = area[v] > 0. ? defect[v] / area[v] : 0.;
+      }
     } else {
       r.contour_scalar = internal::checked_curvature(mesh, *policy_);
       const double s2 = mesh.arrays().scale * mesh.arrays().scale;
       for(double& k : r.contour_scalar) k /= s2;
+      if(passes > 0)
+        internal::smooth_over_rings(mesh.arrays(), r.contour_scalar, passes, internal::barycentric_areas(mesh.arrays()));
     }
     return r;
   }
@@ -130,11 +148,7 @@ public:
   }
 
 private:
-  static void check(const Constriction_options& o)
-  {
-    if(o.cutoff < 1)
-      throw Bad_input(Input_problem::invalid_parameter, "cutoff_frequency must be >= 1, got 0");
-  }
+  static void check(const Constriction_options& o) { internal::check_constriction_options(o); }
 
   Constriction_options options_;
   const Policy_type* policy_;

@@ -9,12 +9,14 @@
 
 #include <Reeb_skeleton/Refinement/Constriction_options.h>
 #include <Reeb_skeleton/Refinement/low_pass_filter.h>
+#include <Reeb_skeleton/Refinement/internal/smooth_over_rings.h>
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/Sweep/internal/Dual_reeb_graph_builder.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace Reeb_skeleton {
@@ -36,6 +38,7 @@ struct Index_constriction
   double filtered = 0.;                   ///< filtered concavity at the constriction
   Mesh_arrays::index before = -1, after = -1; ///< the parts it separates (after refinement)
   std::vector<Mesh_arrays::index> loop;   ///< the contour's vertex loop
+  double narrowing = 0.;                  ///< 1 - radius / the widest radius on its narrower side
 };
 
 /// Concavity curves: per node, the closed contours in sweep order and
@@ -116,6 +119,62 @@ inline double mean_squared_radius(const Mesh_arrays& a, const std::vector<Mesh_a
   return s / double(loop.size());
 }
 
+/// Radius of a vertex loop: the root mean square distance of its vertices to their centroid.
+inline double loop_radius(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& loop)
+{
+  if(loop.size() < 3) return 0.;
+  Vec3 c = {{0., 0., 0.}};
+  for(Mesh_arrays::index v : loop)
+    for(int k = 0; k < 3; ++k) c[k] += a.point[v][k];
+  for(int k = 0; k < 3; ++k) c[k] /= double(loop.size());
+  return std::sqrt(mean_squared_radius(a, loop, c));
+}
+
+/// The widths of a node's contours, sampled: the radius (`loop_radius`) of
+/// up to `samples` closed contours spread evenly over its concavity curve
+/// (both ends included), each replaced by the median of itself and its two
+/// sampled neighbours, so that one jagged contour of a noisy surface does
+/// not make a side look wide.  Built once per node that has a candidate.
+struct Width_profile
+{
+  std::vector<std::size_t> at;   ///< positions in the curve
+  std::vector<double> width;     ///< filtered radii there
+
+  Width_profile(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank, const Region_graph& g,
+                const Index_concavity_curve& c, std::size_t samples)
+  {
+    const std::size_t m = c.records.size();
+    const std::size_t k = std::min(m, std::max<std::size_t>(samples, 2));
+    std::vector<double> raw;
+    for(std::size_t i = 0; i < k; ++i) {
+      const std::size_t t = k == 1 ? 0 : (i * (m - 1)) / (k - 1);
+      if(!at.empty() && at.back() == t) continue;
+      at.push_back(t);
+      raw.push_back(loop_radius(a, contour_loop(a, rank, g.contours[c.records[t]].vertex)));
+    }
+    width = raw;
+    for(std::size_t i = 1; i + 1 < raw.size(); ++i) {
+      double x[3] = {raw[i - 1], raw[i], raw[i + 1]};
+      std::sort(x, x + 3);
+      width[i] = x[1];
+    }
+  }
+
+  /// 1 - r / min(widest before t, widest after t): how much narrower a
+  /// contour of radius r at position t is than both sides; <= 0 when a side
+  /// is not wider.
+  double narrowing(std::size_t t, double r) const
+  {
+    double left = 0., right = 0.;
+    for(std::size_t i = 0; i < at.size(); ++i) {
+      if(at[i] < t) left = std::max(left, width[i]);
+      if(at[i] > t) right = std::max(right, width[i]);
+    }
+    const double side = std::min(left, right);
+    return side > 0. ? 1. - r / side : 0.;
+  }
+};
+
 /// Finds the constrictions of every node and subdivides the nodes at them.
 /// `g` is rewritten into the enhanced skeleton (parts); `curves` receives
 /// the concavity curves of the nodes of the dual Reeb graph.
@@ -149,9 +208,17 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
         pos_of_record.push_back(p);
       }
     }
+    std::vector<Index_constriction> found;
+    std::optional<Width_profile> widths; // built at the first candidate
     for(std::size_t t : strong_minima(c.filtered, opt.min_depth, opt.min_prominence)) {
       const std::size_t p = pos_of_record[t];
-      if(p < last + min_part || p + min_part > n) continue; // parts would be too small
+      if(opt.rule == Constriction_rule::concavity && p < last + min_part) continue; // greedy spacing
+      // Parts would be too small.  With `narrowing`, a cut may come close to
+      // a node's end (a neck just after a junction, a fingertip's last
+      // joint): the narrowing test, not the part's share of the node, tells
+      // it from noise there.
+      const std::size_t end_part = opt.rule == Constriction_rule::narrowing ? opt.min_part_vertices : min_part;
+      if(p < end_part || p + end_part > n) continue;
       Index_constriction k;
       k.node = c.node;
       k.record = c.records[t];
@@ -160,9 +227,36 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
       k.loop = contour_loop(a, rank, g.contours[k.record].vertex);
       const double r2 = mean_squared_radius(a, k.loop, g.contours[k.record].centroid);
       if(-k.filtered * r2 < opt.min_scaled_depth) continue; // too shallow for its width
-      of_node[c.node].push_back(all.size());
-      all.push_back(std::move(k));
-      last = p;
+      if(opt.rule == Constriction_rule::concavity) {
+        of_node[c.node].push_back(all.size());
+        all.push_back(std::move(k));
+        last = p;
+        continue;
+      }
+      if(!widths) widths.emplace(a, rank, g, c, opt.width_samples);
+      k.narrowing = widths->narrowing(t, loop_radius(a, k.loop));
+      if(k.narrowing < opt.min_narrowing) continue;
+      found.push_back(std::move(k));
+    }
+    if(opt.rule == Constriction_rule::narrowing) {
+      // The narrowest first; a minimum is taken when it leaves parts of at
+      // least min_part vertices to every constriction already taken.
+      std::stable_sort(found.begin(), found.end(), [](const Index_constriction& x, const Index_constriction& y) {
+        return x.narrowing > y.narrowing;
+      });
+      std::vector<std::size_t> taken;
+      for(Index_constriction& k : found) {
+        bool ok = true;
+        for(std::size_t q : taken) ok = ok && (k.position >= q + min_part || q >= k.position + min_part);
+        if(!ok) continue;
+        taken.push_back(k.position);
+        all.push_back(std::move(k));
+      }
+      // of_node in increasing position
+      std::vector<std::size_t> mine;
+      for(std::size_t i = all.size() - taken.size(); i < all.size(); ++i) mine.push_back(i);
+      std::sort(mine.begin(), mine.end(), [&](std::size_t x, std::size_t y) { return all[x].position < all[y].position; });
+      of_node[c.node] = mine;
     }
   }
 
