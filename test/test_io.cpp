@@ -1196,11 +1196,16 @@ TEST_CASE("a binary OFF header with counts near 2^31 is rejected before CGAL's h
 TEST_CASE("a binary OFF header with an edge count near 2^31 is rejected before CGAL doubles it", "[io][read][off]")
 {
   // The fuzzer's input (fuzz/seeds/off/binary_edge_count_overflow.off): 4
-  // vertices, 4 faces and 1381566976 edges (CGAL 5.5 computes 2 * ne in int).
+  // vertices, 4 faces and 1381566976 edges (CGAL 5.5 computes 2 * ne in int;
+  // binary_edge_count_boundary.off: 2^30, the first count that overflows).
   Temp_dir tmp;
   std::string bytes("OFF BINARY\n\0\0\0\4\0\0\0\4RY\n\0", 23);
   bytes += std::string(31, '\0');
   std::string msg;
   CHECK(problem_of<Surface_mesh>(tmp.write("edges.off", bytes), &msg) == Input_problem::unreadable_file);
   CHECK_THAT(msg, Catch::Matchers::Contains("edge count 1381566976 is out of range"));
+  std::string boundary("OFF BINARY\n\0\0\0\4\0\0\0\4\x40\0\0\0", 23);
+  boundary += std::string(31, '\0');
+  CHECK(problem_of<Surface_mesh>(tmp.write("edges_boundary.off", boundary), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("edge count 1073741824 is out of range"));
 }

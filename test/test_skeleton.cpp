@@ -28,6 +28,8 @@
 #include <algorithm>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <numeric>
 #include <set>
 #include <string>
 #include <vector>
@@ -183,7 +185,10 @@ TEST_CASE("feature points are more than epsilon apart where candidates crowd", "
   };
   double crowded = 0.;
   for(const double epsilon : {0.05, 0.1, 0.2}) {
-    const auto r = RS::enhanced_topological_skeleton(m, RS::parameters::epsilon(epsilon).distance_policy(std::cref(exact)));
+    // The paper's 1-ring candidates (Extrema_rule::literal): the persistent
+    // extrema of the default keep only one of the two crowded maxima.
+    const auto r = RS::enhanced_topological_skeleton(
+      m, RS::parameters::epsilon(epsilon).distance_policy(std::cref(exact)).extrema_rule(RS::Extrema_rule::literal));
     INFO("epsilon " << epsilon << ": " << r.feature_points.size() << " feature points");
     REQUIRE(r.feature_points.size() >= 2);
     const double closest = closest_pair(r.feature_points);
@@ -469,8 +474,10 @@ TEST_CASE("results are also written to the user's property maps and output itera
   CHECK(fvalue == r.function);
   CHECK(points == r.feature_points);
   // What the maps hold is a partition that the skeleton's nodes agree with:
-  // every vertex in the node its map names, every face in the node of one of
-  // its vertices, one feature point per arm, f_m as SPEC.md defines it.
+  // every vertex in the node its map names, the faces of every node one
+  // edge-connected set (connected parts, the default: a stray face goes to
+  // the neighbour sharing most of its edges, which need not own one of its
+  // vertices), one feature point per arm, f_m as SPEC.md defines it.
   CHECK(points.size() == 4);
   for(auto v : m.vertices()) {
     REQUIRE(vnode[v] < num_vertices(r.skeleton));
@@ -479,11 +486,23 @@ TEST_CASE("results are also written to the user's property maps and output itera
     CHECK((fvalue[v] >= 0. && fvalue[v] <= 1.)); // f_m is normalised to [0, 1] ...
   }
   for(auto v : points) CHECK(fvalue[v] == 1.); // ... with its maxima at the feature points
-  for(auto f : m.faces()) {
-    bool of_a_vertex = false;
-    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) of_a_vertex = of_a_vertex || vnode[v] == fnode[f];
-    CHECK(of_a_vertex);
+  std::vector<std::size_t> parent(num_faces(m));
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(auto e : m.edges()) {
+    if(m.is_border(e)) continue;
+    const auto f = m.face(m.halfedge(e)), g = m.face(m.opposite(m.halfedge(e)));
+    if(fnode[f] == fnode[g]) parent[find(std::size_t(f))] = find(std::size_t(g));
   }
+  std::map<std::size_t, std::set<std::size_t> > pieces; // node -> face components
+  for(auto f : m.faces()) {
+    REQUIRE(fnode[f] < num_vertices(r.skeleton));
+    pieces[fnode[f]].insert(find(std::size_t(f)));
+  }
+  for(const auto& p : pieces) CHECK(p.second.size() == 1);
 }
 
 TEST_CASE("every method gives the same answer at any scale a double holds", "[skeleton][invariance][scale]")

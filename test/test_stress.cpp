@@ -15,6 +15,7 @@
 #include "cli_run.h"
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
+#include "shape_scores.h"
 
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
 #include <Reeb_skeleton/Sweep/ring_expansion_graph.h>
@@ -105,11 +106,12 @@ TEST_CASE("stress: every composition of the program on random surfaces of random
           while(std::string(distance) == "exact" && s.soup.triangles.size() > 3000) s = random_shape(rnd);
           const std::string mesh = d + "/stress.off";
           T::write_off(s.soup, mesh);
-          const bool refine = rnd.below(2) == 1;
+          const bool refine = rnd.below(2) == 1, connected = rnd.below(2) == 1;
           std::ostringstream opt;
           opt << (round == 0 ? "--method tierny" : "--method mortara") << " --features " << feature << " --distance "
               << distance << " --graph " << graph << (refine ? " --refine" : " --no-refine")
-              << " --mesh-type " << (rnd.below(2) ? "polyhedron" : "surface_mesh");
+              << " --mesh-type " << (rnd.below(2) ? "polyhedron" : "surface_mesh")
+              << (connected ? " --connected-parts" : " --no-connected-parts");
           if(std::string(feature) == "crossed") opt << " --epsilon " << 0.02 + 0.2 * rnd.uniform();
           else opt << " --radii " << 0.01 + 0.03 * rnd.uniform() << "," << 0.05 + 0.05 * rnd.uniform()
                    << " --threshold " << 1.8 + rnd.uniform();
@@ -136,17 +138,26 @@ TEST_CASE("stress: every composition of the program on random surfaces of random
             ++held[p.get<std::size_t>()];
           }
           for(std::size_t n = 0; n < nodes; ++n) CHECK(held[n] == j["nodes"][n]["vertex_count"].get<std::size_t>());
-          // A face belongs to the part of one of its vertices.
+          // Without the clean-up a face belongs to the part of one of its
+          // vertices (its last swept one); with it (the default) every part is
+          // one edge-connected set of faces and of vertices, counted here.
           std::istringstream seg(RS::testing::slurp(d + "/s.seg"));
           std::size_t faces_read = 0, foreign = 0;
+          std::vector<std::size_t> face_parts, vertex_parts;
+          for(const json& p : j["vertex_parts"]) vertex_parts.push_back(p.get<std::size_t>());
           for(std::size_t part; seg >> part; ++faces_read) {
             REQUIRE(faces_read < nf);
+            face_parts.push_back(part);
             const auto& t = s.soup.triangles[faces_read];
-            foreign += part != j["vertex_parts"][t[0]] && part != j["vertex_parts"][t[1]] &&
-                       part != j["vertex_parts"][t[2]];
+            foreign += part != vertex_parts[t[0]] && part != vertex_parts[t[1]] && part != vertex_parts[t[2]];
           }
           CHECK(faces_read == nf);
-          CHECK(foreign == 0);
+          if(connected) {
+            CHECK(RS::testing::part_connectivity(s.soup, face_parts).all_connected());
+            CHECK(RS::testing::vertex_part_connectivity(s.soup, vertex_parts).all_connected());
+          } else {
+            CHECK(foreign == 0);
+          }
           check_ply(RS::testing::slurp(d + "/s.ply"), nv, nf);
           CHECK(lines_of(RS::testing::slurp(d + "/s.txt")) == j["arcs"].size());
           if(refine) CHECK(RS::testing::slurp(d + "/s.csv").rfind("reeb_node,sample,value,raw,filtered,constriction\n", 0) == 0);

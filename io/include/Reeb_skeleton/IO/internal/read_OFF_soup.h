@@ -338,7 +338,7 @@ void read_binary_OFF(const std::string& data, const std::string& path, std::vect
     if(header_nf < 0 || static_cast<unsigned long long>(header_nf) > data.size() / 8)
       fail("the binary header announces " + std::to_string(header_nf) + " faces, more than the file can hold");
     // Binary OFF stores no edges: the count is unused, but CGAL doubles it.
-    if(header_ne < -(1LL << 30) || header_ne > (1LL << 30))
+    if(header_ne <= -(1LL << 30) || header_ne >= (1LL << 30))
       fail("the binary header's edge count " + std::to_string(header_ne) + " is out of range");
   }
   Memory_streambuf buf(data.data(), data.size());
