@@ -19,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 #include <feature_scores.h>
+#include <shared_data.h>
 #include <mesh_transforms.h>
 #include <procedural_shapes.h>
 
@@ -296,7 +297,43 @@ TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[fea
   CHECK(tops.size() <= 8u);
 }
 
-TEST_CASE("classification is invariant under similarity and re-ordering; mesh types agree", "[features][invariance]")
+// Per face of `soup` (old numbering): the kind of its region, or -1; with
+// `perm`, the classification is of the permuted soup.
+template <class Classification>
+std::vector<int> kinds_by_face(const Classification& c, std::size_t faces, const T::Permuted_soup* perm = nullptr)
+{
+  std::vector<int> k(faces, -1);
+  for(std::size_t f = 0; f < faces; ++f) {
+    const int r = c.face_region[perm ? perm->face_map[f] : f];
+    if(r >= 0) k[f] = int(c.regions[std::size_t(r)].kind);
+  }
+  return k;
+}
+
+// The classification of every re-ordering of `soup` (vertices, faces and each
+// face's first corner) gives each face the same kind and each kind the same
+// number of regions.
+void check_reordering_invariance(const T::Soup& soup, std::uint32_t seed, std::uint32_t orders = 2)
+{
+  const auto ref = RS::classify_features(T::soup_to_mesh<Mesh>(soup));
+  const std::vector<int> want = kinds_by_face(ref, soup.triangles.size());
+  std::size_t ridges = 0, valleys = 0;
+  for(int k : want) ridges += k == int(RS::Feature_kind::ridge), valleys += k == int(RS::Feature_kind::valley);
+  for(std::uint32_t s = seed; s < seed + orders; ++s) {
+    const T::Permuted_soup perm = T::permute_soup(soup, s);
+    const auto b = RS::classify_features(T::soup_to_mesh<Mesh>(perm.soup));
+    const std::vector<int> got = kinds_by_face(b, soup.triangles.size(), &perm);
+    std::size_t differ = 0;
+    for(std::size_t f = 0; f < want.size(); ++f) differ += got[f] != want[f];
+    INFO("seed " << s << ": " << ridges << " ridge faces, " << valleys << " valley faces in the reference");
+    CHECK(differ == 0u);
+    for(auto k : {RS::Feature_kind::ridge, RS::Feature_kind::valley, RS::Feature_kind::prong,
+                  RS::Feature_kind::bridge, RS::Feature_kind::tunnel, RS::Feature_kind::unknown})
+      CHECK(b.count(k) == ref.count(k));
+  }
+}
+
+TEST_CASE("classification is invariant under similarity; mesh types agree", "[features][invariance]")
 {
   const T::Soup soup = T::star(5, 48, 2., 0.3);
   const Mesh m = T::soup_to_mesh<Mesh>(soup);
@@ -304,21 +341,25 @@ TEST_CASE("classification is invariant under similarity and re-ordering; mesh ty
   Mesh moved = m;
   T::apply_similarity(moved, 3u, T::Vector_3(-1., 4., 2.), 0.25);
   const auto a = RS::classify_features(moved);
-  CHECK(a.face_region == ref.face_region);
-  const T::Permuted_soup perm = T::permute_soup(soup, 17u);
-  const Mesh shuffled = T::soup_to_mesh<Mesh>(perm.soup);
-  const auto b = RS::classify_features(shuffled);
-  // Prongs and the featured faces do not depend on the numbering; the
-  // split of the rest into ridges and valleys may (ties in the thinning and
-  // label propagation orders follow the vertex numbering).
-  CHECK(b.count(RS::Feature_kind::prong) == ref.count(RS::Feature_kind::prong));
-  std::size_t same = 0;
-  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
-    same += (ref.face_region[f] >= 0) == (b.face_region[perm.face_map[f]] >= 0);
-  CHECK(same == soup.triangles.size());
+  // Same kinds face by face (the regions' ids are an enumeration order whose
+  // ties follow the geometry's coordinates, which a rotation changes).
+  CHECK(kinds_by_face(a, soup.triangles.size()) == kinds_by_face(ref, soup.triangles.size()));
+  CHECK(a.regions.size() == ref.regions.size());
   const Polyhedron poly = T::soup_to_mesh<Polyhedron>(soup);
   const auto c = RS::classify_features(poly);
   CHECK(c.face_region == ref.face_region);
+}
+
+TEST_CASE("re-ordering the vertices and faces changes no face's kind", "[features][invariance]")
+{
+  check_reordering_invariance(T::star(5, 48, 2., 0.3), 17u);
+}
+
+TEST_CASE("re-ordering the block and the rocker arm changes no face's kind", "[features][invariance][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  check_reordering_invariance(T::mesh_to_soup(read_shared("cad/block.off")), 3u);
+  check_reordering_invariance(T::mesh_to_soup(read_shared("cad/rocker_arm.off")), 5u, 1u);
 }
 
 TEST_CASE("bad parameters of the classification are rejected", "[features]")

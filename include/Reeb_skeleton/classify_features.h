@@ -93,8 +93,10 @@ struct Feature_classification
 /// `reference_length`, `number_of_threads` (as for `Integral_invariants`);
 /// `feature_options` (a `Feature_classification_options`, the thresholds
 /// above); `vertex_point_map`.  Preconditions as the package's other methods
-/// (`check_input`), `Bad_input` otherwise.  Deterministic; invariant under
-/// rigid motion, uniform scale and vertex re-ordering (up to ties).
+/// (`check_input`), `Bad_input` otherwise.  Deterministic; the kind of every
+/// face is invariant under re-ordering of the vertices and faces (ties are
+/// broken by the geometry, not by the numbering), and under rigid motion and
+/// uniform scale up to rounding.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 auto classify_features(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {

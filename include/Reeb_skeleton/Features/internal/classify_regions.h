@@ -9,6 +9,7 @@
 #define REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
 
 #include <Reeb_skeleton/Curvature/Integral_invariants.h>
+#include <Reeb_skeleton/Features/internal/canonical_order.h>
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/Features/internal/region_shape.h>
 #include <Reeb_skeleton/exceptions.h>
@@ -112,8 +113,10 @@ public:
   Feature_classifier(const Mesh_arrays& a, const Triangle_arrays& t,
                      const std::vector<std::vector<Integral_invariant_sample> >& samples, double unit,
                      const Feature_classification_options& o)
-    : a_(a), t_(t), o_(o), area_(face_areas(a, t)), unit_(unit)
+    : a_(a), t_(t), o_(o), rank_(a, t), unit_(unit)
   {
+    area_.resize(t.number_of_faces());
+    for(index f = 0; f < t.number_of_faces(); ++f) area_[f] = rank_.area(a, f);
     const index n = t.number_of_vertices;
     ratio_.assign(n, 1.);
     round_.assign(n, 0);
@@ -186,10 +189,10 @@ private:
     Face_set in(t_.number_of_faces(), 0);
     for(index f : faces) in[f] = 1;
     Index_feature_region r;
-    r.shape = region_shape(a_, t_, area_, faces, in);
+    r.shape = region_shape(a_, t_, rank_, area_, faces, in);
     double hs = 0.;
     for(index f : faces)
-      hs += area_[f] * (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+      hs += area_[f] * rank_.corner_sum(f, h_) / 3.;
     r.convexity = r.shape.area > 0. ? hs / r.shape.area : 0.;
     r.skeleton_ratio = r.shape.boundary_length > 0. ? r.shape.skeleton_length / r.shape.boundary_length : 0.;
     return r;
@@ -203,7 +206,9 @@ private:
     double best_h = -infinity();
     for(index f : s.faces)
       for(index v : t_.vertex[f])
-        if(round_[v] && ratio_[v] < o_.strong_ratio && h_[v] > best_h) best_h = h_[v], best = v;
+        if(round_[v] && ratio_[v] < o_.strong_ratio &&
+           (h_[v] > best_h || (h_[v] == best_h && rank_.vertex_less(v, best))))
+          best_h = h_[v], best = v;
     return best;
   }
 
@@ -273,26 +278,40 @@ private:
 
   /// Per face of the patch: 1 convex, 0 concave, by the sign of H; faces
   /// flatter than `flat_curvature` (|H| below it, 1 / unit length) take the
-  /// label of the nearest decided face (breadth-first over the patch), since
-  /// beside a sharp edge their sign is noise.
+  /// label of the nearest decided face (distance between face centroids
+  /// over the patch, ties by face rank), since beside a sharp edge their sign
+  /// is noise.  A breadth-first order would follow the face numbering.
   Face_set convexity_labels(const std::vector<index>& faces) const
   {
     Face_set convex(t_.number_of_faces(), 0);
     std::vector<signed char> label(t_.number_of_faces(), -2); // -2 outside, -1 undecided
-    std::vector<index> queue;
+    std::vector<double> dist(t_.number_of_faces(), infinity());
+    typedef std::pair<double, index> Entry; // (distance, face rank)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+    std::vector<index> sorted(faces); // the area sum in rank order: the flat patch's sign must not follow the numbering
+    std::sort(sorted.begin(), sorted.end(), [&](index f, index g) { return rank_.face_less(f, g); });
     double total = 0.;
-    for(index f : faces) {
-      const double h = (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+    for(index f : sorted) {
+      const double h = rank_.corner_sum(f, h_) / 3.;
       total += h * area_[f];
       label[f] = std::abs(h) < flat_curvature ? -1 : (h > 0. ? 1 : 0);
-      if(label[f] >= 0) queue.push_back(f);
+      if(label[f] >= 0) dist[f] = 0., heap.emplace(0., rank_.face_rank[f]);
     }
-    if(queue.empty()) // a flat patch: one label for all
-      for(index f : faces) label[f] = total > 0., queue.push_back(f);
-    for(std::size_t head = 0; head < queue.size(); ++head) {
-      const index f = queue[head];
-      for(index g : t_.neighbour[f])
-        if(g >= 0 && label[g] == -1) label[g] = label[f], queue.push_back(g);
+    if(heap.empty()) // a flat patch: one label for all
+      for(index f : faces) label[f] = total > 0., dist[f] = 0.;
+    std::vector<char> done(t_.number_of_faces(), 0);
+    while(!heap.empty()) {
+      const Entry e = heap.top();
+      heap.pop();
+      const index f = rank_.face_by_rank[e.second];
+      if(done[f]) continue;
+      done[f] = 1;
+      const Vec3 cf = rank_.centroid(a_, f);
+      for(index g : t_.neighbour[f]) {
+        if(g < 0 || label[g] == -2 || done[g]) continue;
+        const double d = e.first + norm(rank_.centroid(a_, g) - cf);
+        if(d < dist[g]) dist[g] = d, label[g] = label[f], heap.emplace(d, rank_.face_rank[g]);
+      }
     }
     for(index f : faces) convex[f] = label[f] == 1;
     return convex;
@@ -334,12 +353,12 @@ private:
       if(top_comp[f] >= 0) tops[top_comp[f]].push_back(f);
     std::vector<Vec3> centroid(nf);
     for(index f = 0; f < nf; ++f)
-      centroid[f] = (1. / 3.) * (a_.point[t_.vertex[f][0]] + a_.point[t_.vertex[f][1]] + a_.point[t_.vertex[f][2]]);
+      centroid[f] = rank_.centroid(a_, f);
 
     std::vector<std::vector<index> > candidates;
     std::vector<double> dist(nf, infinity());
     Face_set grown(nf, 0);
-    typedef std::pair<double, index> Entry;
+    typedef std::pair<double, index> Entry; // (distance, face rank): ties by geometry, not by numbering
     for(index c = 0; c < nt; ++c) {
       std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
       std::vector<index> touched, order;
@@ -348,10 +367,10 @@ private:
       index seed = tops[c].front();
       double seed_h = -infinity();
       for(index f : tops[c]) {
-        const double h = h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]];
-        if(h > seed_h) seed_h = h, seed = f;
+        const double h = rank_.corner_sum(f, h_);
+        if(h > seed_h || (h == seed_h && rank_.face_less(f, seed))) seed_h = h, seed = f;
       }
-      dist[seed] = 0., heap.emplace(0., seed), touched.push_back(seed);
+      dist[seed] = 0., heap.emplace(0., rank_.face_rank[seed]), touched.push_back(seed);
       double boundary = 0., area = 0., best = 0.;
       std::vector<double> fronts;
       std::size_t stop = 0;
@@ -359,11 +378,13 @@ private:
       while(!heap.empty() && !widened) {
         const Entry e = heap.top();
         heap.pop();
-        const index f = e.second;
+        const index f = rank_.face_by_rank[e.second];
         if(e.first > dist[f] || grown[f]) continue;
         grown[f] = 1;
         order.push_back(f);
-        for(int k = 0; k < 3; ++k) {
+        const int k0 = t_.corner(f, rank_.corners[f][0]); // the sides in an order of the geometry
+        for(int j = 0; j < 3; ++j) {
+          const int k = (k0 + j) % 3;
           const index g = t_.neighbour[f][k];
           const double l = norm(a_.point[t_.vertex[f][k]] - a_.point[t_.vertex[f][(k + 1) % 3]]);
           boundary += (g >= 0 && grown[g]) ? -l : l;
@@ -371,7 +392,7 @@ private:
           const double d = e.first + norm(centroid[g] - centroid[f]);
           if(d < dist[g]) {
             if(!std::isfinite(dist[g])) touched.push_back(g);
-            dist[g] = d, heap.emplace(d, g);
+            dist[g] = d, heap.emplace(d, rank_.face_rank[g]);
           }
         }
         area += area_[f];
@@ -397,8 +418,8 @@ private:
       candidates.push_back(std::move(order));
     }
     // Largest first; a candidate overlapping an accepted prong is dropped.
-    std::sort(candidates.begin(), candidates.end(), [](const std::vector<index>& x, const std::vector<index>& y) {
-      return x.size() != y.size() ? x.size() > y.size() : x < y;
+    std::sort(candidates.begin(), candidates.end(), [&](const std::vector<index>& x, const std::vector<index>& y) {
+      return x.size() != y.size() ? x.size() > y.size() : rank_.face_less(x.front(), y.front()); // distinct seeds
     });
     std::vector<Face_set> prongs;
     Face_set taken(nf, 0);
@@ -416,6 +437,7 @@ private:
   const Mesh_arrays& a_;
   const Triangle_arrays& t_;
   Feature_classification_options o_;
+  Canonical_order rank_;
   std::vector<double> area_;
   double unit_;
   double min_area_ = 0.;

@@ -14,6 +14,7 @@
 #ifndef REEB_SKELETON_FEATURES_INTERNAL_REGION_SHAPE_H
 #define REEB_SKELETON_FEATURES_INTERNAL_REGION_SHAPE_H
 
+#include <Reeb_skeleton/Features/internal/canonical_order.h>
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/internal/Graph_distances.h>
 #include <Reeb_skeleton/Mesh_arrays.h>
@@ -45,37 +46,54 @@ struct Region_shape
 
 /// Directed boundary sides (u -> v) of the faces of `in`: region on the
 /// left; chained into loops.  At a vertex where the boundary touches itself
-/// the next side is the first one met turning around the vertex.
+/// the next side is the one reached by turning around the vertex through
+/// the region's faces (a pinch keeps the loops apart), so the loops depend on
+/// the faces and not on how they are numbered.  Each loop starts at its
+/// lowest-ranked vertex; loops are ordered by size, then by that vertex.
 inline std::vector<std::vector<Mesh_arrays::index> >
-boundary_loops(const Triangle_arrays& t, const std::vector<Mesh_arrays::index>& faces, const Face_set& in)
+boundary_loops(const Triangle_arrays& t, const Canonical_order& order, const std::vector<Mesh_arrays::index>& faces,
+               const Face_set& in)
 {
   typedef Mesh_arrays::index index;
-  std::multimap<index, index> out; // u -> v
+  // Sides by (face, corner): side c of f runs vertex[c] -> vertex[c + 1].
+  std::map<std::pair<index, int>, char> open;
   for(index f : faces)
     for(int i = 0; i < 3; ++i) {
       const index g = t.neighbour[f][i];
-      if(g >= 0 && in[g]) continue;
-      out.emplace(t.vertex[f][i], t.vertex[f][(i + 1) % 3]);
+      if(!(g >= 0 && in[g])) open[{f, i}] = 1;
     }
+  // The side after (f, c): turn around v = its target through the region.
+  auto next_side = [&](index f, int c) {
+    const index v = t.vertex[f][(c + 1) % 3];
+    int k = (c + 1) % 3; // side k of f leaves v
+    for(std::size_t guard = 0; guard < t.faces_around.size(); ++guard) {
+      const index g = t.neighbour[f][k];
+      if(g < 0 || !in[g]) return std::make_pair(f, k);
+      f = g, k = t.corner(g, v);
+    }
+    return std::make_pair(f, k); // not reached on a manifold mesh
+  };
   std::vector<std::vector<index> > loops;
-  while(!out.empty()) {
-    auto it = out.begin();
-    const index start = it->first;
-    std::vector<index> loop{start};
-    index v = it->second;
-    out.erase(it);
-    while(v != start) {
-      loop.push_back(v);
-      auto next = out.find(v);
-      if(next == out.end()) break; // cannot happen on a manifold region
-      const index w = next->second;
-      out.erase(next);
-      v = w;
+  while(!open.empty()) {
+    // Start from the open side with the lowest-ranked source vertex.
+    auto start = open.begin();
+    for(auto it = open.begin(); it != open.end(); ++it)
+      if(order.vertex_less(t.vertex[it->first.first][it->first.second],
+                           t.vertex[start->first.first][start->first.second]))
+        start = it;
+    std::pair<index, int> side = start->first;
+    std::vector<index> loop;
+    while(true) {
+      auto it = open.find(side);
+      if(it == open.end()) break;
+      open.erase(it);
+      loop.push_back(t.vertex[side.first][side.second]);
+      side = next_side(side.first, side.second);
     }
     loops.push_back(std::move(loop));
   }
-  std::sort(loops.begin(), loops.end(), [](const std::vector<index>& x, const std::vector<index>& y) {
-    return x.size() != y.size() ? x.size() > y.size() : x < y;
+  std::sort(loops.begin(), loops.end(), [&](const std::vector<index>& x, const std::vector<index>& y) {
+    return x.size() != y.size() ? x.size() > y.size() : order.vertex_less(x.front(), y.front());
   });
   return loops;
 }
@@ -89,15 +107,15 @@ inline double distance3(const Mesh_arrays& a, Mesh_arrays::index u, Mesh_arrays:
 /// the indicator of the region's faces).  `prune_ratio`: a side branch is
 /// pruned when it is shorter than `prune_ratio` times the distance from the
 /// boundary of the vertex it leaves from.
-inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t, const std::vector<double>& face_area,
-                                 const std::vector<Mesh_arrays::index>& faces, const Face_set& in,
-                                 double prune_ratio = 2.)
+inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t, const Canonical_order& rank,
+                                 const std::vector<double>& face_area, const std::vector<Mesh_arrays::index>& faces,
+                                 const Face_set& in, double prune_ratio = 2.)
 {
   typedef Mesh_arrays::index index;
   Region_shape s;
   s.faces = faces;
   for(index f : faces) s.area += face_area[f];
-  s.loops = boundary_loops(t, faces, in);
+  s.loops = boundary_loops(t, rank, faces, in);
   for(const auto& l : s.loops)
     for(std::size_t i = 0; i < l.size(); ++i) s.boundary_length += distance3(a, l[i], l[(i + 1) % l.size()]);
 
@@ -145,7 +163,7 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
   std::vector<index> order(verts.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = index(i);
   std::sort(order.begin(), order.end(), [&](index x, index y) {
-    return depth[x] != depth[y] ? depth[x] < depth[y] : x < y;
+    return depth[x] != depth[y] ? depth[x] < depth[y] : rank.vertex_less(verts[x], verts[y]);
   });
   std::vector<char> ring;
   auto removable = [&](index i) {
@@ -178,7 +196,7 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
     }
   }
   for(index f = 0; f < t.number_of_faces(); ++f) {
-    const auto& fv = t.vertex[f];
+    const auto& fv = rank.corners[f]; // equal lengths (regular meshes): the first in rank order goes
     if(!(in_set(fv[0]) && in_set(fv[1]) && in_set(fv[2]))) continue;
     int longest = 0;
     double best = -1.;
@@ -196,8 +214,13 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
 
   // Pruning: remove side branches shorter than prune_ratio x the depth of their junction.
   auto degree = [&](index v) { return index(adj[v].size()); };
+  // The shortest prunable branch goes first (ties: its end's rank), then the
+  // graph is scanned again: pruning one branch can turn the junction of
+  // another into a path vertex, so the order decides what stays.
   for(bool changed = true; changed;) {
     changed = false;
+    std::vector<index> best_path;
+    double best_length = infinity();
     for(auto& kv : adj) {
       if(degree(kv.first) != 1) continue;
       std::vector<index> path{kv.first};
@@ -215,16 +238,18 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
       }
       if(degree(v) < 3) continue; // a whole path: keep it
       if(length >= prune_ratio * depth[local[v]]) continue;
-      for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-        const index x = path[k], y = path[k + 1];
-        auto& ax = adj[x];
-        ax.erase(std::remove(ax.begin(), ax.end(), y), ax.end());
-        auto& ay = adj[y];
-        ay.erase(std::remove(ay.begin(), ay.end(), x), ay.end());
-      }
-      changed = true;
-      break; // adjacency changed: restart the scan
+      if(length < best_length || (length == best_length && rank.vertex_less(path.front(), best_path.front())))
+        best_length = length, best_path = std::move(path);
     }
+    if(best_path.empty()) break;
+    for(std::size_t k = 0; k + 1 < best_path.size(); ++k) {
+      const index x = best_path[k], y = best_path[k + 1];
+      auto& ax = adj[x];
+      ax.erase(std::remove(ax.begin(), ax.end(), y), ax.end());
+      auto& ay = adj[y];
+      ay.erase(std::remove(ay.begin(), ay.end(), x), ay.end());
+    }
+    changed = true;
   }
   for(const auto& kv : adj) {
     if(kv.second.empty() && adj.size() > 1) continue; // a pruned vertex
@@ -239,7 +264,7 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
     // A region whose vertices all lie on its boundary: its deepest vertex.
     index best = 0;
     for(std::size_t i = 1; i < verts.size(); ++i)
-      if(depth[i] > depth[best]) best = index(i);
+      if(depth[i] > depth[best] || (depth[i] == depth[best] && rank.vertex_less(verts[i], verts[best]))) best = index(i);
     if(!verts.empty()) s.skeleton_vertices.push_back(verts[best]);
   }
 
