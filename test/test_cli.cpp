@@ -10,7 +10,11 @@
 
 #include "cli_run.h"
 
+#include <array>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -134,4 +138,101 @@ TEST_CASE("cli: methods and policies by name", "[cli]")
   CHECK(run("'" + torus + "' --method mortara --radii 0.1,x").code == 2);
   CHECK(run("'" + torus + "' --method mortara --radii 0,0.1").code == 2);
   CHECK(run("'" + torus + "' --method mortara --threshold inf").code == 2);
+}
+
+namespace {
+
+// An OFF file's faces; empty when it does not parse as a triangle mesh.
+std::vector<std::array<std::size_t, 3> > read_off_triangles(const std::string& text, std::size_t& vertices)
+{
+  std::istringstream is(text);
+  std::string magic;
+  std::size_t nf = 0, ne = 0;
+  std::vector<std::array<std::size_t, 3> > faces;
+  if(!(is >> magic >> vertices >> nf >> ne) || magic != "OFF") return faces;
+  for(std::size_t i = 0; i < vertices; ++i) {
+    double x, y, z;
+    if(!(is >> x >> y >> z)) return {};
+  }
+  for(std::size_t i = 0; i < nf; ++i) {
+    std::size_t k = 0;
+    std::array<std::size_t, 3> f{};
+    if(!(is >> k >> f[0] >> f[1] >> f[2]) || k != 3) return {};
+    faces.push_back(f);
+  }
+  return faces;
+}
+
+// Closed and manifold: every directed edge once with its opposite once, and
+// every vertex's link one cycle; returns V - E + F, or a huge value if not.
+long closed_manifold_euler(const std::vector<std::array<std::size_t, 3> >& faces, std::size_t vertices)
+{
+  const long bad = 1L << 40;
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  std::vector<std::map<std::size_t, std::size_t> > link(vertices); // around v: next of u
+  for(const auto& f : faces)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t a = f[i], b = f[(i + 1) % 3], c = f[(i + 2) % 3];
+      if(a >= vertices || ++directed[{a, b}] > 1) return bad;
+      if(!link[a].emplace(b, c).second) return bad;
+    }
+  for(const auto& e : directed)
+    if(!directed.count({e.first.second, e.first.first})) return bad;
+  for(const auto& l : link) {
+    if(l.empty()) return bad;
+    std::size_t steps = 0, u = l.begin()->first;
+    do {
+      auto it = l.find(u);
+      if(it == l.end()) return bad;
+      u = it->second, ++steps;
+    } while(u != l.begin()->first && steps <= l.size());
+    if(steps != l.size()) return bad;
+  }
+  return long(vertices) - long(directed.size() / 2) + long(faces.size());
+}
+
+} // namespace
+
+TEST_CASE("cli: --method lai writes regions, face regions, a segmentation and a closed remeshing", "[cli][lai]")
+{
+  const std::string d = temp_dir();
+  const Run r = run("'" + cat + "' --method lai --json " + d + "/lai.json --segmentation " + d + "/lai.seg --remesh " +
+                    d + "/lai_remesh.off");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("method lai: fs weight 0.05") != std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(d + "/lai.json"));
+  CHECK(j["parameters"]["method"] == "lai");
+  const auto& face_regions = j["face_regions"];
+  const auto& regions = j["feature_regions"];
+  REQUIRE(face_regions.size() == std::size_t(j["faces"]));
+  REQUIRE(!regions.empty());
+  // Each region's faces carry its id, and every face with an id is in that region.
+  std::size_t listed = 0, labelled = 0, prongs = 0;
+  for(std::size_t i = 0; i < regions.size(); ++i) {
+    const auto& region = regions[i];
+    CHECK(region["id"] == i);
+    const std::string kind = region["kind"];
+    CHECK((kind == "ridge" || kind == "valley" || kind == "prong" || kind == "bridge" || kind == "tunnel" ||
+           kind == "unknown"));
+    prongs += kind == "prong";
+    CHECK(region["area"].get<double>() > 0.);
+    CHECK(!region["boundary_loops"].empty());
+    for(const auto& f : region["faces"]) listed += face_regions[f.get<std::size_t>()] == int(i);
+    CHECK(region.contains("top") == (kind == "prong"));
+  }
+  for(const auto& x : face_regions) labelled += x.get<int>() >= 0;
+  CHECK(listed == labelled);
+  CHECK(prongs >= 2u); // the cat's legs and tail stand out
+  // --segmentation: face_regions + 1 per face (0: no region).
+  std::istringstream seg(slurp(d + "/lai.seg"));
+  std::size_t f = 0, mismatch = 0;
+  for(long part; seg >> part; ++f) mismatch += f < face_regions.size() && part != face_regions[f].get<int>() + 1;
+  CHECK(f == face_regions.size());
+  CHECK(mismatch == 0u);
+  // --remesh: a closed manifold of the cat's topology (a sphere).
+  std::size_t nv = 0;
+  const auto triangles = read_off_triangles(slurp(d + "/lai_remesh.off"), nv);
+  REQUIRE(!triangles.empty());
+  CHECK(closed_manifold_euler(triangles, nv) == 2);
 }

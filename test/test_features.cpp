@@ -39,12 +39,10 @@ typedef CGAL::Polyhedron_3<T::Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedr
 typedef Mesh::Face_index face_descriptor;
 const double pi = 3.14159265358979323846;
 
-bool have_shared_data() { return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good(); }
-
 Mesh read_shared(const std::string& relative)
 {
   Mesh m;
-  RS::IO::read_mesh(std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative, m);
+  RS::IO::read_mesh(T::shared_file(relative), m);
   return m;
 }
 
@@ -216,27 +214,26 @@ TEST_CASE("hysteresis keeps the weak components that hold a strong face", "[feat
   }
 }
 
-TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad]")
+TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
-  for(const char* name : {"cad/fandisk.off", "cad/joint.off"}) {
-    const Mesh m = read_shared(name);
+  REQUIRE_SHARED_DATA();
+  // The goal for the smooth area in feature regions is 5 %; `smooth_limit`
+  // is the goal where it is met and the level achieved where it is not
+  // (fandisk: its fillets, see doc/feature_classification.md).
+  struct Model { const char* name; double smooth_limit; };
+  for(const Model& model : {Model{"cad/fandisk.off", 0.09 /* achieved, goal 0.05 not met */},
+                            Model{"cad/joint.off", 0.05 /* the goal */}}) {
+    const Mesh m = read_shared(model.name);
     const auto c = RS::classify_features(m);
     const double r = c.radii.back(); // the largest radius of the invariants
 
     const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * r);
-    INFO(name << ": covered " << s.covered << ", smooth featured " << s.smooth_featured << ", convex in ridges "
-              << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys);
+    INFO(model.name << ": covered " << s.covered << ", smooth featured " << s.smooth_featured << ", convex in ridges "
+                    << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys);
     CHECK(s.covered >= 0.95);
     CHECK(s.convex_in_ridges >= 0.9);
     CHECK(s.concave_in_valleys >= 0.9);
-    // Not met on fandisk (8.7 %): its concave and convex fillets are smooth
-    // by the 30-degree rule but are features at w = 0.05; see the doc page.
-    CHECK_NOFAIL(s.smooth_featured <= 0.05);
-    CHECK(s.smooth_featured <= 0.1);
+    CHECK(s.smooth_featured <= model.smooth_limit);
   }
 }
 
@@ -270,19 +267,16 @@ TEST_CASE("hands: one prong per finger", "[features][prongs]")
     found += check_one_prong_per_tip(prong_tops(m, c), tips, 0.6, false) * double(fingers);
     total += double(fingers);
   }
-  // Not met in full: marching-tetrahedra hands are faceted, their palm is a
-  // feature region and some finger tips are not found (see the WARN line for the count).
-  WARN("hands: " << found << " of " << total << " fingers have exactly one prong");
-  CHECK_NOFAIL(found == total);
-  CHECK(found >= 0.4 * total); // a floor against regressions, not the goal
+  // The goal is every finger; the level achieved (goal not met) is 6 of 9:
+  // marching-tetrahedra hands are faceted, their palm is a feature region
+  // and some finger tips are not found.
+  INFO("hands: " << found << " of " << total << " fingers have exactly one prong");
+  CHECK(found >= 6.);
 }
 
-TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs]")
+TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   const Mesh m = read_shared("segmentation/off/121.off");
   const auto c = RS::classify_features(m);
   const std::vector<T::Point_3> tops = prong_tops(m, c);
@@ -350,6 +344,42 @@ TEST_CASE("classification is invariant under similarity; mesh types agree", "[fe
   CHECK(c.face_region == ref.face_region);
 }
 
+// The classification of `soup` scaled by 1e-3 and by 1e5: the same kind on
+// every face; areas, lengths, radii and the unit in the input's unit.
+void check_scale_invariance(const T::Soup& soup)
+{
+  const auto ref = RS::classify_features(T::soup_to_mesh<Mesh>(soup));
+  const std::vector<int> want = kinds_by_face(ref, soup.triangles.size());
+  for(double scale : {1e-3, 1e5}) {
+    T::Soup scaled = soup;
+    for(auto& p : scaled.points) p = T::Point_3(p.x() * scale, p.y() * scale, p.z() * scale);
+    const auto c = RS::classify_features(T::soup_to_mesh<Mesh>(scaled));
+    INFO("scale " << scale);
+    CHECK(kinds_by_face(c, soup.triangles.size()) == want);
+    REQUIRE(c.regions.size() == ref.regions.size());
+    CHECK(c.unit_length == Approx(ref.unit_length * scale).epsilon(1e-9));
+    REQUIRE(c.radii.size() == ref.radii.size());
+    for(std::size_t k = 0; k < c.radii.size(); ++k) CHECK(c.radii[k] == Approx(ref.radii[k] * scale).epsilon(1e-9));
+    for(std::size_t i = 0; i < c.regions.size(); ++i) {
+      CHECK(c.regions[i].area == Approx(ref.regions[i].area * scale * scale).epsilon(1e-9));
+      CHECK(c.regions[i].boundary_length == Approx(ref.regions[i].boundary_length * scale).epsilon(1e-9));
+      CHECK(c.regions[i].skeleton_length == Approx(ref.regions[i].skeleton_length * scale).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("classification is invariant under uniform scale (1e-3, 1e5)", "[features][invariance][scale]")
+{
+  check_scale_invariance(T::star(4, 48, 2., 0.3));
+}
+
+TEST_CASE("the block's classification is invariant under uniform scale (1e-3, 1e5)",
+          "[features][invariance][scale][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  check_scale_invariance(T::mesh_to_soup(read_shared("cad/block.off")));
+}
+
 TEST_CASE("re-ordering the vertices and faces changes no face's kind", "[features][invariance]")
 {
   check_reordering_invariance(T::star(5, 48, 2., 0.3), 17u);
@@ -409,12 +439,9 @@ TEST_CASE("prong dilation followed by the matching erosion returns the shape", "
   CHECK(worst < 0.01 * diag);
 }
 
-TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[features][editing]")
+TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[features][editing][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   Mesh m = read_shared("cad/fandisk.off");
   const Mesh original = m;
   const auto c = RS::classify_features(m);

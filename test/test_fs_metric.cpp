@@ -24,6 +24,7 @@
 
 #include <mesh_transforms.h>
 #include <procedural_shapes.h>
+#include <shared_data.h>
 
 #include <cmath>
 #include <fstream>
@@ -38,7 +39,6 @@ typedef CGAL::Surface_mesh<T::Point_3> Mesh;
 typedef CGAL::Polyhedron_3<T::Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedron;
 const double pi = 3.14159265358979323846;
 
-bool have_shared_data() { return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good(); }
 
 double mean(const std::vector<double>& v)
 {
@@ -109,6 +109,23 @@ TEST_CASE("fs distance: multi-source is the minimum of single sources, component
   std::vector<double> bounded;
   fs({3}, bounded, 0.5);
   for(std::size_t v = 0; v < n; ++v) CHECK((a[v] <= 0.5 ? bounded[v] == a[v] : std::isinf(bounded[v])));
+  // The same at scales far from 1: distances, the bound and the unit follow the input's unit.
+  for(double scale : {1e-3, 1e5}) {
+    T::Soup scaled = two;
+    for(auto& p : scaled.points) p = T::Point_3(p.x() * scale, p.y() * scale, p.z() * scale);
+    const Mesh ms = T::soup_to_mesh<Mesh>(scaled);
+    RS::Feature_sensitive_distance<Mesh> fss(ms, RS::parameters::fs_weight(0.2));
+    CHECK(fss.unit_length() == Approx(fs.unit_length() * scale).epsilon(1e-12));
+    CHECK(fss.normal_weight() == Approx(fs.normal_weight() * scale).epsilon(1e-12));
+    std::vector<double> d;
+    fss({3}, d, 0.5 * scale);
+    for(std::size_t v = 0; v < n; ++v) {
+      INFO("scale " << scale << " vertex " << v << ": " << a[v]);
+      if(std::abs(a[v] - 0.5) < 1e-9) continue; // on the bound: either side is right
+      if(a[v] < 0.5) CHECK(d[v] == Approx(a[v] * scale).epsilon(1e-9));
+      else CHECK(std::isinf(d[v]));
+    }
+  }
   CHECK_THROWS_AS(RS::Feature_sensitive_distance<Mesh>(m, RS::parameters::fs_weight(-1.)), RS::Bad_input);
 }
 
@@ -273,14 +290,11 @@ Remesh_report remesh_report(const Mesh& in, double w, double target_length, doub
 
 } // namespace
 
-TEST_CASE("fs isotropic remeshing of fandisk", "[fs_metric][remeshing]")
+TEST_CASE("fs isotropic remeshing of fandisk", "[fs_metric][remeshing][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   Mesh in;
-  RS::IO::read_mesh(std::string(REEB_SKELETON_SHARED_DIR) + "/cad/fandisk.off", in);
+  RS::IO::read_mesh(T::shared_file("cad/fandisk.off"), in);
   const double band = 0.1; // a mean input edge of fandisk (unit length 7.66)
   const Remesh_report fs = remesh_report(in, 0.05, 0.015, band);
   CHECK(fs.closed);

@@ -92,9 +92,10 @@ public:
                   double radius = internal::infinity()) const
   {
     std::lock_guard<std::mutex> lock(data_->mutex);
-    data_->marcher.run(sources, radius);
+    // The marcher runs in the arrays' normalised unit (exact power of two):
+    // the radius goes in scaled, the distances come out divided.
+    data_->marcher.run(sources, radius * data_->arrays->scale);
     d.assign(data_->triangles.number_of_vertices, internal::infinity());
-    // The marcher runs in the arrays' normalised unit (exact power of two).
     const double to_input = 1. / data_->arrays->scale;
     for(index v : data_->marcher.touched())
       if(data_->marcher.accepted(v)) d[v] = data_->marcher.distance()[v] * to_input;

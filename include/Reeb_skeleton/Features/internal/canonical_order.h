@@ -18,10 +18,20 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace Reeb_skeleton {
 namespace internal {
+
+/// `d` on a grid of step `q`: distances that differ by rounding only (a
+/// model scaled by 1e-3 is not exactly 1e-3 times the model) compare equal,
+/// and their tie goes to the ranks as an exact tie would.
+inline std::int64_t quantised(double d, double q) { return std::int64_t(std::llround(d / q)); }
+
+/// The grid step for distances up to `extent`: a billionth of it.
+inline double quantum(double extent) { return extent > 0. ? 1e-9 * extent : 1.; }
 
 struct Canonical_order
 {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 #include <string>
 #include <vector>
@@ -285,8 +286,9 @@ private:
   {
     Face_set convex(t_.number_of_faces(), 0);
     std::vector<signed char> label(t_.number_of_faces(), -2); // -2 outside, -1 undecided
-    std::vector<double> dist(t_.number_of_faces(), infinity());
-    typedef std::pair<double, index> Entry; // (distance, face rank)
+    std::vector<std::int64_t> dist(t_.number_of_faces(), INT64_MAX);
+    const double q = quantum(unit_);
+    typedef std::pair<std::int64_t, index> Entry; // (quantised distance, face rank)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
     std::vector<index> sorted(faces); // the area sum in rank order: the flat patch's sign must not follow the numbering
     std::sort(sorted.begin(), sorted.end(), [&](index f, index g) { return rank_.face_less(f, g); });
@@ -295,10 +297,10 @@ private:
       const double h = rank_.corner_sum(f, h_) / 3.;
       total += h * area_[f];
       label[f] = std::abs(h) < flat_curvature ? -1 : (h > 0. ? 1 : 0);
-      if(label[f] >= 0) dist[f] = 0., heap.emplace(0., rank_.face_rank[f]);
+      if(label[f] >= 0) dist[f] = 0, heap.emplace(0, rank_.face_rank[f]);
     }
     if(heap.empty()) // a flat patch: one label for all
-      for(index f : faces) label[f] = total > 0., dist[f] = 0.;
+      for(index f : faces) label[f] = total > 0., dist[f] = 0;
     std::vector<char> done(t_.number_of_faces(), 0);
     while(!heap.empty()) {
       const Entry e = heap.top();
@@ -309,7 +311,7 @@ private:
       const Vec3 cf = rank_.centroid(a_, f);
       for(index g : t_.neighbour[f]) {
         if(g < 0 || label[g] == -2 || done[g]) continue;
-        const double d = e.first + norm(rank_.centroid(a_, g) - cf);
+        const std::int64_t d = e.first + quantised(norm(rank_.centroid(a_, g) - cf), q);
         if(d < dist[g]) dist[g] = d, label[g] = label[f], heap.emplace(d, rank_.face_rank[g]);
       }
     }
@@ -356,9 +358,11 @@ private:
       centroid[f] = rank_.centroid(a_, f);
 
     std::vector<std::vector<index> > candidates;
-    std::vector<double> dist(nf, infinity());
+    // Distances on a grid (`quantised`): ties up to rounding go by face rank, not by numbering.
+    const double q = quantum(unit_);
+    std::vector<std::int64_t> dist(nf, INT64_MAX);
     Face_set grown(nf, 0);
-    typedef std::pair<double, index> Entry; // (distance, face rank): ties by geometry, not by numbering
+    typedef std::pair<std::int64_t, index> Entry; // (quantised distance, face rank)
     for(index c = 0; c < nt; ++c) {
       std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
       std::vector<index> touched, order;
@@ -370,7 +374,7 @@ private:
         const double h = rank_.corner_sum(f, h_);
         if(h > seed_h || (h == seed_h && rank_.face_less(f, seed))) seed_h = h, seed = f;
       }
-      dist[seed] = 0., heap.emplace(0., rank_.face_rank[seed]), touched.push_back(seed);
+      dist[seed] = 0, heap.emplace(0, rank_.face_rank[seed]), touched.push_back(seed);
       double boundary = 0., area = 0., best = 0.;
       std::vector<double> fronts;
       std::size_t stop = 0;
@@ -389,9 +393,9 @@ private:
           const double l = norm(a_.point[t_.vertex[f][k]] - a_.point[t_.vertex[f][(k + 1) % 3]]);
           boundary += (g >= 0 && grown[g]) ? -l : l;
           if(g < 0 || !sel[g] || grown[g]) continue;
-          const double d = e.first + norm(centroid[g] - centroid[f]);
+          const std::int64_t d = e.first + quantised(norm(centroid[g] - centroid[f]), q);
           if(d < dist[g]) {
-            if(!std::isfinite(dist[g])) touched.push_back(g);
+            if(dist[g] == INT64_MAX) touched.push_back(g);
             dist[g] = d, heap.emplace(d, rank_.face_rank[g]);
           }
         }
@@ -409,7 +413,7 @@ private:
         // limb; it bounds the cost of the tops on flat parts.
         if(order.size() >= 1024 && order.size() > 8 * stop) break;
       }
-      for(index f : touched) dist[f] = infinity(), grown[f] = 0;
+      for(index f : touched) dist[f] = INT64_MAX, grown[f] = 0;
       order.resize(stop);
       if(order.empty()) continue;
       // The area test first: it needs no region shape (most candidates fail it).

@@ -21,6 +21,8 @@
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <queue>
@@ -162,8 +164,11 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
   // Ordered thinning.
   std::vector<index> order(verts.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = index(i);
+  const double q = quantum(s.max_depth);
+  std::vector<std::int64_t> level(verts.size());
+  for(std::size_t i = 0; i < verts.size(); ++i) level[i] = std::isfinite(depth[i]) ? quantised(depth[i], q) : INT64_MAX;
   std::sort(order.begin(), order.end(), [&](index x, index y) {
-    return depth[x] != depth[y] ? depth[x] < depth[y] : rank.vertex_less(verts[x], verts[y]);
+    return level[x] != level[y] ? level[x] < level[y] : rank.vertex_less(verts[x], verts[y]);
   });
   std::vector<char> ring;
   auto removable = [&](index i) {
@@ -202,7 +207,7 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
     double best = -1.;
     for(int i = 0; i < 3; ++i) {
       const double l = distance3(a, fv[i], fv[(i + 1) % 3]);
-      if(l > best) best = l, longest = i;
+      if(l > best * (1. + 1e-9)) best = l, longest = i; // equal up to rounding: the first in rank order
     }
     const index x = fv[longest], y = fv[(longest + 1) % 3];
     edges.erase({std::min(x, y), std::max(x, y)});
@@ -238,7 +243,8 @@ inline Region_shape region_shape(const Mesh_arrays& a, const Triangle_arrays& t,
       }
       if(degree(v) < 3) continue; // a whole path: keep it
       if(length >= prune_ratio * depth[local[v]]) continue;
-      if(length < best_length || (length == best_length && rank.vertex_less(path.front(), best_path.front())))
+      const bool tie = !best_path.empty() && std::abs(length - best_length) <= 1e-9 * best_length;
+      if((length < best_length && !tie) || (tie && rank.vertex_less(path.front(), best_path.front())))
         best_length = length, best_path = std::move(path);
     }
     if(best_path.empty()) break;
