@@ -12,6 +12,7 @@
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/selection.h>
@@ -96,23 +97,27 @@ std::vector<T::Point_3> prong_tops(const Mesh& m, const Classification& c)
   return tops;
 }
 
-// Every tip has exactly one prong top within `radius`, and no prong top is
-// farther than `radius` from every tip (no prong on the body).  Returns the
-// share of tips with exactly one prong; `strict` checks it is 1.
+// Every prong top is assigned to its nearest tip and lies within `radius`
+// of it (no prong on the body); returns the share of tips with exactly one
+// prong; `strict` checks it is 1.
 double check_one_prong_per_tip(const std::vector<T::Point_3>& tops, const std::vector<T::Point_3>& tips, double radius,
                                bool strict = true)
 {
-  std::size_t good = 0;
-  for(const T::Point_3& tip : tips) {
-    int near = 0;
-    for(const T::Point_3& t : tops) near += std::sqrt(CGAL::squared_distance(t, tip)) < radius;
-    if(strict) CHECK(near == 1);
-    good += near == 1;
-  }
+  std::vector<int> count(tips.size(), 0);
   for(const T::Point_3& t : tops) {
+    std::size_t nearest = 0;
     double best = std::numeric_limits<double>::infinity();
-    for(const T::Point_3& tip : tips) best = (std::min)(best, std::sqrt(CGAL::squared_distance(t, tip)));
+    for(std::size_t i = 0; i < tips.size(); ++i) {
+      const double d = std::sqrt(CGAL::squared_distance(t, tips[i]));
+      if(d < best) best = d, nearest = i;
+    }
     CHECK(best < radius);
+    if(best < radius) ++count[nearest];
+  }
+  std::size_t good = 0;
+  for(int c : count) {
+    if(strict) CHECK(c == 1);
+    good += c == 1;
   }
   return double(good) / double(tips.size());
 }
@@ -255,8 +260,7 @@ TEST_CASE("stars of random proportions: one prong per arm tip, none on the body"
 TEST_CASE("hands: one prong per finger", "[features][prongs]")
 {
   T::Seeded_random rnd(9u);
-  double found = 0., total = 0.;
-  for(int h = 0; h < 2; ++h) {
+  for(int h = 0; h < 3; ++h) {
     std::vector<double> lengths;
     const std::size_t fingers = 4 + std::size_t(h % 2);
     for(std::size_t i = 0; i < fingers; ++i) lengths.push_back(1.2 + 0.8 * rnd.uniform());
@@ -264,14 +268,28 @@ TEST_CASE("hands: one prong per finger", "[features][prongs]")
     const Mesh m = T::soup_to_mesh<Mesh>(hand(lengths, 0.16, 0.08, tips));
     const auto c = RS::classify_features(m);
     INFO("hand " << h << " with " << fingers << " fingers, " << num_vertices(m) << " vertices");
-    found += check_one_prong_per_tip(prong_tops(m, c), tips, 0.6, false) * double(fingers);
-    total += double(fingers);
+    check_one_prong_per_tip(prong_tops(m, c), tips, 0.6);
   }
-  // The goal is every finger; the level achieved (goal not met) is 6 of 9:
-  // marching-tetrahedra hands are faceted, their palm is a feature region
-  // and some finger tips are not found.
-  INFO("hands: " << found << " of " << total << " fingers have exactly one prong");
-  CHECK(found >= 6.);
+}
+
+TEST_CASE("dragon and bunny: prongs are limbs, not the body", "[features][prongs][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  for(const char* name : {"cad/dragon.off", "articulated/bunny.off"}) {
+    const Mesh m = read_shared(name);
+    const auto c = RS::classify_features(m);
+    const double total = PMP::area(m);
+    INFO(name);
+    for(const auto& r : c.regions)
+      if(r.kind == RS::Feature_kind::prong) CHECK(r.area < 0.25 * total);
+    if(std::string(name) == "articulated/bunny.off") {
+      // The ears: two prongs whose tops lie in the highest tenth of the bunny (y up).
+      const CGAL::Bbox_3 box = PMP::bbox(m);
+      const std::vector<T::Point_3> tops = prong_tops(m, c);
+      CHECK(tops.size() == 2u);
+      for(const auto& t : tops) CHECK(t.y() > box.ymax() - 0.1 * (box.ymax() - box.ymin()));
+    }
+  }
 }
 
 TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs][shared]")
@@ -399,6 +417,12 @@ TEST_CASE("bad parameters of the classification are rejected", "[features]")
   o.strong_ratio = 0.9;
   o.weak_ratio = 0.5;
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(o)), RS::Bad_input);
+  RS::Feature_classification_options share;
+  share.prong_max_share = 0.;
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(share)), RS::Bad_input);
+  RS::Feature_classification_options longest;
+  longest.prong_max_area_factor = 0.5; // below prong_area_factor
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(longest)), RS::Bad_input);
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::invariant_radii(std::vector<double>{-1.})), RS::Bad_input);
 }
 

@@ -84,7 +84,8 @@ struct Feature_classification
 /// two positive vertices; closing by `closing_rings`; components smaller
 /// than `min_region_area` removed and holes as small filled); multi-scale
 /// prongs; per region: skeleton by ordered thinning and pruning, then the
-/// class: prong (one loop, `A > prong_area_factor * l_b^2 / 2 pi`, a top with
+/// class: prong (one loop, `prong_area_factor < 2 pi A / l_b^2 < prong_max_area_factor`,
+/// less than `prong_max_share` of its component, a top with
 /// R1 and R3 `f_com > round_compactness / 4 pi`), bridge/tunnel (two loops
 /// of a tube), else split by the sign of the integral mean curvature into
 /// ridges (convex) and valleys (concave).

@@ -67,6 +67,16 @@ struct Feature_classification_options
   double ridge_skeleton_ratio = 0.2;
   /// A prong has area A > prong_area_factor * l_b^2 / (2 pi).
   double prong_area_factor = 1.;
+  /// ... and A < prong_max_area_factor * l_b^2 / (2 pi): a prong is a limb at
+  /// most about this many times longer than its radius (a tube of radius rho
+  /// and length l has A * 2 pi / l_b^2 = l / rho + 1; the octopus's arms: 6 -
+  /// 17).  A noisy scan, where nearly everything responds, otherwise grows a
+  /// "prong" over its whole body from one small loop (dragon: 21,000).
+  double prong_max_area_factor = 40.;
+  /// ... and a prong covers less than this share of its connected component's
+  /// area (a limb stands on a larger body; the shapes measured: fingers 5 -
+  /// 12 %, octopus arms 4 - 8 %, legs of the armadillo and the cat 16 - 17 %).
+  double prong_max_share = 0.25;
   /// Multi-scale prong detection: the weak ratio is scaled by these factors,
   /// from strict to loose; a prong is kept at the largest scale before it
   /// merges into a region that is not a prong.
@@ -84,6 +94,8 @@ inline void check_classification_options(const Feature_classification_options& o
   if(!(o.min_region_area >= 0.) || !std::isfinite(o.min_region_area)) bad("min_region_area must be >= 0");
   if(!(o.ridge_skeleton_ratio >= 0.) || !std::isfinite(o.ridge_skeleton_ratio)) bad("ridge_skeleton_ratio must be >= 0");
   if(!(o.prong_area_factor > 0.) || !std::isfinite(o.prong_area_factor)) bad("prong_area_factor must be > 0");
+  if(!(o.prong_max_area_factor > o.prong_area_factor)) bad("need prong_max_area_factor > prong_area_factor");
+  if(!(o.prong_max_share > 0. && o.prong_max_share <= 1.)) bad("prong_max_share must lie in (0, 1]");
   for(double s : o.prong_scales)
     if(!(s > 0.) || !std::isfinite(s)) bad("prong_scales must be positive");
 }
@@ -131,6 +143,9 @@ public:
       h_[v] = middle[v].mean_curvature;
     }
     min_area_ = o.min_region_area * unit * unit;
+    const index nc = face_components(t, Face_set(t.number_of_faces(), 1), 1, component_);
+    component_area_.assign(nc, 0.);
+    for(index f = 0; f < t.number_of_faces(); ++f) component_area_[component_[f]] += area_[f];
   }
 
   Index_classification run() const
@@ -213,11 +228,17 @@ private:
     return best;
   }
 
+  /// One loop, convex, longer than a hemisphere and not longer than a limb
+  /// (`prong_max_area_factor`), less than `prong_max_share` of its
+  /// connected component, and a top.
   bool is_prong(const Index_feature_region& r) const
   {
     const double lb = r.shape.boundary_length;
-    return r.shape.loops.size() == 1 && r.convexity > 0. &&
-           r.shape.area > o_.prong_area_factor * lb * lb / (2. * pi) && top_of(r.shape) >= 0;
+    const double hemisphere = lb * lb / (2. * pi);
+    return r.shape.loops.size() == 1 && r.convexity > 0. && r.shape.area > o_.prong_area_factor * hemisphere &&
+           r.shape.area < o_.prong_max_area_factor * hemisphere && !r.shape.faces.empty() &&
+           r.shape.area < o_.prong_max_share * component_area_[component_[r.shape.faces.front()]] &&
+           top_of(r.shape) >= 0;
   }
 
   /// Classifies one edge-connected patch; appends its region(s).
@@ -376,6 +397,7 @@ private:
       }
       dist[seed] = 0, heap.emplace(0, rank_.face_rank[seed]), touched.push_back(seed);
       double boundary = 0., area = 0., best = 0.;
+      const double body = component_area_[component_[seed]];
       std::vector<double> fronts;
       std::size_t stop = 0;
       bool widened = false;
@@ -401,14 +423,20 @@ private:
         }
         area += area_[f];
         fronts.push_back(boundary);
-        if(fronts.size() >= 64) { // (a young front is ragged: no test before)
+        // The base test starts once some prefix is longer than a hemisphere:
+        // before, the front is still widening over the top's cap, and a
+        // young front is ragged (64 faces at least).
+        if(fronts.size() >= 64 && best * 2. * pi > o_.prong_area_factor) {
           std::vector<double> sorted(fronts);
           std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
           if(boundary > 2. * sorted[sorted.size() / 2]) widened = true;
         }
         // The most prong-like prefix: largest A / l_b^2 (grows along a limb, drops at its base).
-        if(!widened && boundary > 0. && area / (boundary * boundary) > best)
-          best = area / (boundary * boundary), stop = order.size();
+        // Only limb-like prefixes count (below `prong_max_area_factor`, less
+        // than `prong_max_share` of the component): past them the growth covers a body.
+        const double ratio = boundary > 0. ? area / (boundary * boundary) : 0.;
+        if(!widened && ratio > best && ratio * 2. * pi < o_.prong_max_area_factor && area < o_.prong_max_share * body)
+          best = ratio, stop = order.size();
         // Eight times past the best prefix: give up, this is a body, not a
         // limb; it bounds the cost of the tops on flat parts.
         if(order.size() >= 1024 && order.size() > 8 * stop) break;
@@ -446,6 +474,8 @@ private:
   double unit_;
   double min_area_ = 0.;
   std::vector<double> ratio_, h_;
+  std::vector<index> component_;      ///< connected component of every face
+  std::vector<double> component_area_;
   std::vector<char> round_;
 };
 
