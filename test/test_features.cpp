@@ -219,6 +219,76 @@ TEST_CASE("hysteresis keeps the weak components that hold a strong face", "[feat
   }
 }
 
+TEST_CASE("boundary smoothing in R^6 straightens a jagged cap of a sphere", "[features][smoothing]")
+{
+  // The cap z > 0.3 of a unit sphere with a boundary made jagged by moving
+  // the threshold of every face at random by up to 0.1.
+  const Mesh m = T::make_icosphere<Mesh>(4);
+  const RS::Integral_invariants<Mesh> inv(m, RS::parameters::fs_weight(0.05).invariant_radii(std::vector<double>{0.05}));
+  const auto& a = inv.arrays();
+  const auto& t = inv.triangles();
+  const RS::internal::Canonical_order rank(a, t);
+  T::Seeded_random rnd(3u);
+  std::vector<RS::Mesh_arrays::index> jagged;
+  RS::internal::Face_set cap(t.number_of_faces(), 0);
+  for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f) {
+    const double z = rank.centroid(a, f)[2] / a.scale;
+    cap[f] = z > 0.3;
+    if(z > 0.3 + 0.1 * (2. * rnd.uniform() - 1.)) jagged.push_back(f);
+  }
+  { // Cleaned as the classification does before: no islands or holes of a few faces.
+    RS::internal::Face_set s(t.number_of_faces(), 0);
+    for(auto f : jagged) s[f] = 1;
+    const std::vector<double> area = RS::internal::face_areas(a, t);
+    const double few = 12. * 4. * pi * a.scale * a.scale / double(t.number_of_faces());
+    RS::internal::flip_small_components(t, area, s, 1, few);
+    RS::internal::flip_small_components(t, area, s, 0, few);
+    jagged.clear();
+    for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f)
+      if(s[f]) jagged.push_back(f);
+  }
+  RS::internal::Boundary_smoothing_weights w;
+  const RS::internal::Boundary_smoother smooth(a, t, rank, inv.embedding(), w);
+  const RS::internal::Face_set none(t.number_of_faces(), 0);
+  const RS::internal::Face_set smoothed = smooth(jagged, none);
+  std::vector<RS::Mesh_arrays::index> smoothed_faces;
+  for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f)
+    if(smoothed[f]) smoothed_faces.push_back(f);
+  auto boundary_length = [&](const std::vector<RS::Mesh_arrays::index>& faces) {
+    RS::internal::Face_set in(t.number_of_faces(), 0);
+    for(auto f : faces) in[f] = 1;
+    double l = 0.;
+    for(const auto& loop : RS::internal::boundary_loops(t, rank, faces, in))
+      for(std::size_t i = 0; i < loop.size(); ++i) l += RS::internal::distance3(a, loop[i], loop[(i + 1) % loop.size()]);
+    return l / a.scale;
+  };
+  auto loops = [&](const std::vector<RS::Mesh_arrays::index>& faces) {
+    RS::internal::Face_set in(t.number_of_faces(), 0);
+    for(auto f : faces) in[f] = 1;
+    return RS::internal::boundary_loops(t, rank, faces, in).size();
+  };
+  // Faces on the wrong side of the true circle.
+  auto wrong = [&](const RS::internal::Face_set& s) {
+    std::size_t n = 0;
+    for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f) n += bool(s[f]) != bool(cap[f]);
+    return n;
+  };
+  RS::internal::Face_set jagged_set(t.number_of_faces(), 0);
+  for(auto f : jagged) jagged_set[f] = 1;
+  const double circle = 2. * pi * std::sqrt(1. - 0.3 * 0.3);
+  const double before = boundary_length(jagged), after = boundary_length(smoothed_faces);
+  INFO("boundary " << before << " -> " << after << " (circle " << circle << "), loops " << loops(jagged) << " -> "
+                   << loops(smoothed_faces) << ", faces off the cap " << wrong(jagged_set) << " -> " << wrong(smoothed));
+  CHECK(after < 0.8 * before);
+  CHECK(after < 1.25 * circle);
+  CHECK(loops(smoothed_faces) == 1u);
+  CHECK(wrong(smoothed) < wrong(jagged_set));
+  // No smoothing at all: the same faces.
+  w.iterations = 0;
+  const RS::internal::Boundary_smoother identity(a, t, rank, inv.embedding(), w);
+  CHECK(identity(jagged, none) == jagged_set);
+}
+
 TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][shared]")
 {
   REQUIRE_SHARED_DATA();

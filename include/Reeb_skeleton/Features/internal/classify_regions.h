@@ -9,6 +9,7 @@
 #define REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
 
 #include <Reeb_skeleton/Curvature/Integral_invariants.h>
+#include <Reeb_skeleton/Features/internal/boundary_smoothing.h>
 #include <Reeb_skeleton/Features/internal/canonical_order.h>
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/Features/internal/region_shape.h>
@@ -81,6 +82,14 @@ struct Feature_classification_options
   /// from strict to loose; a prong is kept at the largest scale before it
   /// merges into a region that is not a prong.
   std::vector<double> prong_scales = {0.6, 0.8, 1.};
+  /// Boundary smoothing in R^6 (SPEC 4.5): projected gradient steps on the
+  /// tension-spline energy of every boundary loop of the regions that are
+  /// not prongs (0: none), then snapping to mesh edges.
+  unsigned boundary_smoothing_iterations = 10;
+  /// Weight of the first differences (tension) against the second (bending).
+  double boundary_tension = 0.5;
+  /// Weight of the distance to the input loop (keeps the loop from shrinking).
+  double boundary_fidelity = 0.1;
 };
 
 namespace internal {
@@ -98,6 +107,8 @@ inline void check_classification_options(const Feature_classification_options& o
   if(!(o.prong_max_share > 0. && o.prong_max_share <= 1.)) bad("prong_max_share must lie in (0, 1]");
   for(double s : o.prong_scales)
     if(!(s > 0.) || !std::isfinite(s)) bad("prong_scales must be positive");
+  if(!(o.boundary_tension >= 0.) || !std::isfinite(o.boundary_tension)) bad("boundary_tension must be >= 0");
+  if(!(o.boundary_fidelity >= 0.) || !std::isfinite(o.boundary_fidelity)) bad("boundary_fidelity must be >= 0");
 }
 
 struct Index_feature_region
@@ -124,10 +135,11 @@ public:
   typedef Mesh_arrays::index index;
 
   Feature_classifier(const Mesh_arrays& a, const Triangle_arrays& t,
-                     const std::vector<std::vector<Integral_invariant_sample> >& samples, double unit,
+                     const std::vector<std::vector<Integral_invariant_sample> >& samples, const Fs_embedding& e,
                      const Feature_classification_options& o)
-    : a_(a), t_(t), o_(o), rank_(a, t), unit_(unit)
+    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit)
   {
+    const double unit = e.unit;
     area_.resize(t.number_of_faces());
     for(index f = 0; f < t.number_of_faces(); ++f) area_[f] = rank_.area(a, f);
     const index n = t.number_of_vertices;
@@ -168,6 +180,10 @@ public:
     }
     for(index f = 0; f < t_.number_of_faces(); ++f) selected[f] = selected[f] && !taken[f];
     flip_small_components(t_, area_, selected, 1, min_area_);
+    if(o_.boundary_smoothing_iterations > 0) {
+      smooth_boundaries(selected, taken);
+      flip_small_components(t_, area_, selected, 1, min_area_);
+    }
     std::vector<index> comp;
     const index nc = face_components(t_, selected, 1, comp);
     std::vector<std::vector<index> > members(nc);
@@ -200,6 +216,40 @@ public:
   }
 
 private:
+  /// Replaces every patch of `selected` by its boundary-smoothed version
+  /// (`Boundary_smoother`); prong faces (`taken`) stay out.  Patches go in
+  /// rank order of their first face, each blocking the faces of those before.
+  void smooth_boundaries(Face_set& selected, const Face_set& taken) const
+  {
+    const index nf = t_.number_of_faces();
+    std::vector<index> comp;
+    const index nc = face_components(t_, selected, 1, comp);
+    std::vector<std::vector<index> > members(nc);
+    for(index f = 0; f < nf; ++f)
+      if(comp[f] >= 0) members[comp[f]].push_back(f);
+    for(auto& m : members)
+      std::sort(m.begin(), m.end(), [&](index f, index g) { return rank_.face_less(f, g); });
+    std::sort(members.begin(), members.end(), [&](const std::vector<index>& x, const std::vector<index>& y) {
+      return rank_.face_less(x.front(), y.front());
+    });
+    Boundary_smoothing_weights w;
+    w.iterations = o_.boundary_smoothing_iterations;
+    w.tension = o_.boundary_tension;
+    w.fidelity = o_.boundary_fidelity;
+    const Boundary_smoother smooth(a_, t_, rank_, e_, w);
+    Face_set blocked(taken), out(nf, 0);
+    for(const auto& m : members) {
+      Face_set others(blocked);
+      for(index f : m) others[f] = 0;
+      // The other patches are blocked too: a patch may not grow into them.
+      for(index f = 0; f < nf; ++f) others[f] = others[f] || (selected[f] && comp[f] != comp[m.front()]);
+      const Face_set s = smooth(m, others);
+      for(index f = 0; f < nf; ++f)
+        if(s[f] && !blocked[f]) out[f] = 1, blocked[f] = 1;
+    }
+    selected.swap(out);
+  }
+
   Index_feature_region describe(const std::vector<index>& faces) const
   {
     Face_set in(t_.number_of_faces(), 0);
@@ -470,6 +520,7 @@ private:
   const Triangle_arrays& t_;
   Feature_classification_options o_;
   Canonical_order rank_;
+  const Fs_embedding& e_;
   std::vector<double> area_;
   double unit_;
   double min_area_ = 0.;
