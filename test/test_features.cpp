@@ -296,7 +296,7 @@ TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][
   // is the goal where it is met and the level achieved where it is not
   // (fandisk: its fillets, see doc/feature_classification.md).
   struct Model { const char* name; double smooth_limit; };
-  for(const Model& model : {Model{"cad/fandisk.off", 0.09 /* achieved, goal 0.05 not met */},
+  for(const Model& model : {Model{"cad/fandisk.off", 0.085 /* achieved (8.1 %), goal 0.05 not met */},
                             Model{"cad/joint.off", 0.05 /* the goal */}}) {
     const Mesh m = read_shared(model.name);
     const auto c = RS::classify_features(m);
@@ -310,6 +310,22 @@ TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][
     CHECK(s.concave_in_valleys >= 0.9);
     CHECK(s.smooth_featured <= model.smooth_limit);
   }
+}
+
+TEST_CASE("rocker arm: concave sharp edges in valleys", "[features][cad][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  // The model the default weak ratio was chosen on (with block): these are
+  // the levels achieved, not scores on unseen data.  Goal 90 % for concave
+  // edges, not met: 74 % (30 % at the former weak ratio 0.8).
+  const Mesh m = read_shared("cad/rocker_arm.off");
+  const auto c = RS::classify_features(m);
+  const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * c.radii.back());
+  INFO("covered " << s.covered << ", convex in ridges " << s.convex_in_ridges << ", concave in valleys "
+                  << s.concave_in_valleys);
+  CHECK(s.covered >= 0.95);
+  CHECK(s.convex_in_ridges >= 0.9);
+  CHECK(s.concave_in_valleys >= 0.7);
 }
 
 TEST_CASE("stars of random proportions: one prong per arm tip, none on the body", "[features][prongs]")

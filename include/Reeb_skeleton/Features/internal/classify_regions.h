@@ -55,8 +55,11 @@ struct Feature_classification_options
 {
   /// R1, strong: `d_min / r` below this at some radius makes a vertex surely featured.
   double strong_ratio = 0.6;
-  /// R1, weak (hysteresis): vertices below this may extend a strongly featured region.
-  double weak_ratio = 0.8;
+  /// R1, weak (hysteresis): vertices below this may extend a strongly
+  /// featured region.  Chosen on `rocker_arm` and `block` (0.75 against 0.8:
+  /// concave sharp edges in valleys 74 % instead of 30 % on the rocker arm,
+  /// the same coverage of the block's sharp edges).
+  double weak_ratio = 0.75;
   /// R3: `f_com > round_compactness / (4 pi)` (at the largest radius) marks a round top.
   double round_compactness = 0.9;
   /// Rings of the morphological closing of the weak set.
