@@ -43,9 +43,10 @@ struct Integral_invariant_sample
   double compactness = 0.;    ///< f_com = A / L^2 (0 when L = 0)
   double distance_ratio = 1.; ///< d_min / r, in (0, 1]
   double kappa = 0.;          ///< kappa_max = sqrt((r / d_min)^2 - 1) / w, in 1 / unit length (0 when w = 0)
-  /// H, from the height of the centroid of the *Euclidean* geodesic disk of
-  /// the same radius (an fs disk beside a sharp edge stops at the edge and
-  /// cannot see it bend), in 1 / unit length; > 0 convex.
+  /// H, from the height of the centroid of the surface inside the
+  /// *Euclidean* ball of the same radius about the vertex (the part a path
+  /// inside the ball reaches; an fs disk beside a sharp edge stops at the
+  /// edge and cannot see it bend), in 1 / unit length; > 0 convex.
   double mean_curvature = 0.;
   bool open = false;          ///< the disk reaches the mesh boundary (L, f_com are then too small)
 };
@@ -147,6 +148,47 @@ private:
   unsigned round_ = 0;
   std::vector<double> d_min2_;
   std::vector<Vec3> moment_;
+};
+
+/// The Euclidean disks of the mean curvature: the vertices within distance
+/// `radius` of `v` in R^3 that a path of such vertices reaches, and their
+/// neighbours, with d = |x_u - x_v| (what `Disk_measure` reads).  A
+/// breadth-first flood with no heap and no unfolding: on a smooth surface
+/// the ball's patch is the geodesic disk up to O(r^3), and the centroid
+/// height it gives is the same to leading order, at a fraction of a second
+/// fast march's cost (the invariants' dominant stage).
+class Ball_flood
+{
+public:
+  typedef Mesh_arrays::index index;
+
+  Ball_flood(const Mesh_arrays& a, const Triangle_arrays& t)
+    : a_(a), t_(t), d_(std::size_t(t.number_of_vertices), infinity())
+  {}
+
+  void run(index v, double radius)
+  {
+    for(index u : touched_) d_[u] = infinity();
+    touched_.clear();
+    const Vec3& o = a_.point[v];
+    d_[v] = 0., touched_.push_back(v);
+    for(std::size_t head = 0; head < touched_.size(); ++head) {
+      const index u = touched_[head];
+      if(!(d_[u] < radius)) continue; // outside: its value is all the clipping needs
+      for(index j = t_.face_begin[u]; j < t_.face_begin[u + 1]; ++j)
+        for(index w : t_.after(t_.faces_around[j], u))
+          if(d_[w] == infinity()) d_[w] = norm(a_.point[w] - o), touched_.push_back(w);
+    }
+  }
+
+  const std::vector<double>& distance() const { return d_; }
+  const std::vector<index>& touched() const { return touched_; }
+
+private:
+  const Mesh_arrays& a_;
+  const Triangle_arrays& t_;
+  std::vector<double> d_;
+  std::vector<index> touched_;
 };
 
 inline void check_invariant_radii(const std::vector<double>& radii)
@@ -290,13 +332,9 @@ private:
     // Blocks of consecutive vertices (close on the mesh: warm caches),
     // interleaved over the threads; each vertex's slots are written once.
     const internal::Fs_fans fans(t, length);
-    // The Euclidean disks of the mean curvature: the same marching on R^3 lengths.
-    internal::Fs_embedding flat = embedding_;
-    flat.weight = 0.;
-    const std::vector<double> flat_length = W > 0. ? internal::fs_edge_lengths(a, flat) : length;
-    const internal::Fs_fans flat_fans(t, flat_length);
     auto work = [&](index first_block, index stride) {
-      internal::Fs_marcher marcher(fans), flat_marcher(flat_fans);
+      internal::Fs_marcher marcher(fans);
+      internal::Ball_flood flat_marcher(a, t); // the Euclidean disks of the mean curvature
       internal::Disk_measure disk(a, t);
       std::vector<Integral_invariant_sample> one(radii_.size()), flat_one(radii_.size());
       const index block = 256;
