@@ -317,7 +317,7 @@ TEST_CASE("rocker arm: concave sharp edges in valleys", "[features][cad][shared]
   REQUIRE_SHARED_DATA();
   // The model the default weak ratio was chosen on (with block): these are
   // the levels achieved, not scores on unseen data.  Goal 90 % for concave
-  // edges, not met: 74 % (30 % at the former weak ratio 0.8).
+  // edges, not met: 73 % (30 % at the former weak ratio 0.8).
   const Mesh m = read_shared("cad/rocker_arm.off");
   const auto c = RS::classify_features(m);
   const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * c.radii.back());
