@@ -81,8 +81,27 @@ public:
         stamp_[f] = round_;
         const auto& fv = t_.vertex[f];
         const double lowest = (std::min)(d[fv[0]], (std::min)(d[fv[1]], d[fv[2]]));
-        for(std::size_t k = 0; k < nr; ++k)
-          if(lowest < r[k]) clip(f, r[k], d, o, out[k], moment_[k], d_min2_[k]);
+        const double highest = (std::max)(d[fv[0]], (std::max)(d[fv[1]], d[fv[2]]));
+        // Most faces lie inside every disk that reaches them: their area and
+        // moment are computed once for all radii (the measure, not the march,
+        // was most of the invariants' cost).
+        Integral_invariant_sample whole;
+        Vec3 whole_moment{{0., 0., 0.}};
+        bool have_whole = false;
+        for(std::size_t k = 0; k < nr; ++k) {
+          if(!(lowest < r[k])) continue;
+          if(!(highest < r[k])) {
+            clip(f, r[k], d, o, out[k], moment_[k], d_min2_[k]);
+            continue;
+          }
+          if(!have_whole) {
+            add_triangle(a_.point[fv[0]], a_.point[fv[1]], a_.point[fv[2]], 1., whole, whole_moment);
+            have_whole = true;
+          }
+          out[k].area += whole.area;
+          moment_[k] = moment_[k] + whole_moment;
+          for(int e = 0; e < 3; ++e) out[k].open = out[k].open || t_.neighbour[f][e] < 0;
+        }
       }
     }
     for(std::size_t k = 0; k < nr; ++k) {
