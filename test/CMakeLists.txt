@@ -46,6 +46,8 @@ reeb_skeleton_add_test(test_features test_features.cpp)
 # The Princeton measures are benchmark code (benchmark/segmentation_metrics.h).
 reeb_skeleton_add_test(test_segmentation_metrics ${PROJECT_SOURCE_DIR}/benchmark/test_segmentation_metrics.cpp)
 target_include_directories(test_segmentation_metrics PRIVATE ${PROJECT_SOURCE_DIR}/benchmark)
+reeb_skeleton_add_test(test_spectral test_spectral.cpp)
+reeb_skeleton_add_test(test_kinematic test_kinematic.cpp)
 if(TARGET reeb_skeleton)
   reeb_skeleton_add_test(test_cli test_cli.cpp)
   target_compile_definitions(test_cli PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")

@@ -63,8 +63,20 @@
   X(reference_length_t, reference_length, reference_length)                       \
   X(feature_region_map_t, feature_region_map, feature_region_map)
 
-// Diffusion distance and the kinematic Reeb graph (paper 002).
-#define REEB_SKELETON_KINEMATIC_PARAMETERS(X)
+// Diffusion distance and the kinematic Reeb graph (paper 002; SPEC section 3;
+// doc/diffusion_distance.md, doc/kinematic_reeb_graph.md).
+#define REEB_SKELETON_KINEMATIC_PARAMETERS(X)                                    \
+  X(number_of_eigenpairs_t, number_of_eigenpairs, number_of_eigenpairs)          \
+  X(spectral_shift_t, spectral_shift, spectral_shift)                            \
+  X(laplacian_triangulation_t, laplacian_triangulation, laplacian_triangulation) \
+  X(diffusion_time_index_t, diffusion_time_index, diffusion_time_index)          \
+  X(diffusion_time_range_t, diffusion_time_range, diffusion_time_range)          \
+  X(jet_fitting_rings_t, jet_fitting_rings, jet_fitting_rings)                    \
+  X(number_of_intervals_t, number_of_intervals, number_of_intervals)            \
+  X(refine_boundaries_t, refine_boundaries, refine_boundaries)                    \
+  X(boundary_window_t, boundary_window, boundary_window)                          \
+  X(boundary_levels_t, boundary_levels, boundary_levels)                          \
+  X(boundary_smoothing_t, boundary_smoothing, boundary_smoothing)
 
 // Feature-sensitive metric, integral invariants, feature classification and
 // editing (paper 003, SPEC section 4; doc/feature_classification.md).
