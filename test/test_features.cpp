@@ -12,6 +12,7 @@
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/selection.h>
@@ -19,6 +20,7 @@
 #include <catch2/catch.hpp>
 
 #include <feature_scores.h>
+#include <shared_data.h>
 #include <mesh_transforms.h>
 #include <procedural_shapes.h>
 
@@ -38,12 +40,10 @@ typedef CGAL::Polyhedron_3<T::Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedr
 typedef Mesh::Face_index face_descriptor;
 const double pi = 3.14159265358979323846;
 
-bool have_shared_data() { return std::ifstream(std::string(REEB_SKELETON_SHARED_DIR) + "/MANIFEST.md").good(); }
-
 Mesh read_shared(const std::string& relative)
 {
   Mesh m;
-  RS::IO::read_mesh(std::string(REEB_SKELETON_SHARED_DIR) + "/" + relative, m);
+  RS::IO::read_mesh(T::shared_file(relative), m);
   return m;
 }
 
@@ -97,23 +97,27 @@ std::vector<T::Point_3> prong_tops(const Mesh& m, const Classification& c)
   return tops;
 }
 
-// Every tip has exactly one prong top within `radius`, and no prong top is
-// farther than `radius` from every tip (no prong on the body).  Returns the
-// share of tips with exactly one prong; `strict` checks it is 1.
+// Every prong top is assigned to its nearest tip and lies within `radius`
+// of it (no prong on the body); returns the share of tips with exactly one
+// prong; `strict` checks it is 1.
 double check_one_prong_per_tip(const std::vector<T::Point_3>& tops, const std::vector<T::Point_3>& tips, double radius,
                                bool strict = true)
 {
-  std::size_t good = 0;
-  for(const T::Point_3& tip : tips) {
-    int near = 0;
-    for(const T::Point_3& t : tops) near += std::sqrt(CGAL::squared_distance(t, tip)) < radius;
-    if(strict) CHECK(near == 1);
-    good += near == 1;
-  }
+  std::vector<int> count(tips.size(), 0);
   for(const T::Point_3& t : tops) {
+    std::size_t nearest = 0;
     double best = std::numeric_limits<double>::infinity();
-    for(const T::Point_3& tip : tips) best = (std::min)(best, std::sqrt(CGAL::squared_distance(t, tip)));
+    for(std::size_t i = 0; i < tips.size(); ++i) {
+      const double d = std::sqrt(CGAL::squared_distance(t, tips[i]));
+      if(d < best) best = d, nearest = i;
+    }
     CHECK(best < radius);
+    if(best < radius) ++count[nearest];
+  }
+  std::size_t good = 0;
+  for(int c : count) {
+    if(strict) CHECK(c == 1);
+    good += c == 1;
   }
   return double(good) / double(tips.size());
 }
@@ -215,28 +219,113 @@ TEST_CASE("hysteresis keeps the weak components that hold a strong face", "[feat
   }
 }
 
-TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad]")
+TEST_CASE("boundary smoothing in R^6 straightens a jagged cap of a sphere", "[features][smoothing]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
+  // The cap z > 0.3 of a unit sphere with a boundary made jagged by moving
+  // the threshold of every face at random by up to 0.1.
+  const Mesh m = T::make_icosphere<Mesh>(4);
+  const RS::Integral_invariants<Mesh> inv(m, RS::parameters::fs_weight(0.05).invariant_radii(std::vector<double>{0.05}));
+  const auto& a = inv.arrays();
+  const auto& t = inv.triangles();
+  const RS::internal::Canonical_order rank(a, t);
+  T::Seeded_random rnd(3u);
+  std::vector<RS::Mesh_arrays::index> jagged;
+  RS::internal::Face_set cap(t.number_of_faces(), 0);
+  for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f) {
+    const double z = rank.centroid(a, f)[2] / a.scale;
+    cap[f] = z > 0.3;
+    if(z > 0.3 + 0.1 * (2. * rnd.uniform() - 1.)) jagged.push_back(f);
   }
-  for(const char* name : {"cad/fandisk.off", "cad/joint.off"}) {
-    const Mesh m = read_shared(name);
+  { // Cleaned as the classification does before: no islands or holes of a few faces.
+    RS::internal::Face_set s(t.number_of_faces(), 0);
+    for(auto f : jagged) s[f] = 1;
+    const std::vector<double> area = RS::internal::face_areas(a, t);
+    const double few = 12. * 4. * pi * a.scale * a.scale / double(t.number_of_faces());
+    RS::internal::flip_small_components(t, area, s, 1, few);
+    RS::internal::flip_small_components(t, area, s, 0, few);
+    jagged.clear();
+    for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f)
+      if(s[f]) jagged.push_back(f);
+  }
+  RS::internal::Boundary_smoothing_weights w;
+  const RS::internal::Boundary_smoother smooth(a, t, rank, inv.embedding(), w);
+  const RS::internal::Face_set none(t.number_of_faces(), 0);
+  const RS::internal::Face_set smoothed = smooth(jagged, none);
+  std::vector<RS::Mesh_arrays::index> smoothed_faces;
+  for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f)
+    if(smoothed[f]) smoothed_faces.push_back(f);
+  auto boundary_length = [&](const std::vector<RS::Mesh_arrays::index>& faces) {
+    RS::internal::Face_set in(t.number_of_faces(), 0);
+    for(auto f : faces) in[f] = 1;
+    double l = 0.;
+    for(const auto& loop : RS::internal::boundary_loops(t, rank, faces, in))
+      for(std::size_t i = 0; i < loop.size(); ++i) l += RS::internal::distance3(a, loop[i], loop[(i + 1) % loop.size()]);
+    return l / a.scale;
+  };
+  auto loops = [&](const std::vector<RS::Mesh_arrays::index>& faces) {
+    RS::internal::Face_set in(t.number_of_faces(), 0);
+    for(auto f : faces) in[f] = 1;
+    return RS::internal::boundary_loops(t, rank, faces, in).size();
+  };
+  // Faces on the wrong side of the true circle.
+  auto wrong = [&](const RS::internal::Face_set& s) {
+    std::size_t n = 0;
+    for(RS::Mesh_arrays::index f = 0; f < t.number_of_faces(); ++f) n += bool(s[f]) != bool(cap[f]);
+    return n;
+  };
+  RS::internal::Face_set jagged_set(t.number_of_faces(), 0);
+  for(auto f : jagged) jagged_set[f] = 1;
+  const double circle = 2. * pi * std::sqrt(1. - 0.3 * 0.3);
+  const double before = boundary_length(jagged), after = boundary_length(smoothed_faces);
+  INFO("boundary " << before << " -> " << after << " (circle " << circle << "), loops " << loops(jagged) << " -> "
+                   << loops(smoothed_faces) << ", faces off the cap " << wrong(jagged_set) << " -> " << wrong(smoothed));
+  CHECK(after < 0.8 * before);
+  CHECK(after < 1.25 * circle);
+  CHECK(loops(smoothed_faces) == 1u);
+  CHECK(wrong(smoothed) < wrong(jagged_set));
+  // No smoothing at all: the same faces.
+  w.iterations = 0;
+  const RS::internal::Boundary_smoother identity(a, t, rank, inv.embedding(), w);
+  CHECK(identity(jagged, none) == jagged_set);
+}
+
+TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  // The goal for the smooth area in feature regions is 5 %; `smooth_limit`
+  // is the goal where it is met and the level achieved where it is not
+  // (fandisk: its fillets, see doc/feature_classification.md).
+  struct Model { const char* name; double smooth_limit; };
+  for(const Model& model : {Model{"cad/fandisk.off", 0.085 /* achieved (8.1 %), goal 0.05 not met */},
+                            Model{"cad/joint.off", 0.05 /* the goal */}}) {
+    const Mesh m = read_shared(model.name);
     const auto c = RS::classify_features(m);
     const double r = c.radii.back(); // the largest radius of the invariants
 
     const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * r);
-    INFO(name << ": covered " << s.covered << ", smooth featured " << s.smooth_featured << ", convex in ridges "
-              << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys);
+    INFO(model.name << ": covered " << s.covered << ", smooth featured " << s.smooth_featured << ", convex in ridges "
+                    << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys);
     CHECK(s.covered >= 0.95);
     CHECK(s.convex_in_ridges >= 0.9);
     CHECK(s.concave_in_valleys >= 0.9);
-    // Not met on fandisk (8.7 %): its concave and convex fillets are smooth
-    // by the 30-degree rule but are features at w = 0.05; see the doc page.
-    CHECK_NOFAIL(s.smooth_featured <= 0.05);
-    CHECK(s.smooth_featured <= 0.1);
+    CHECK(s.smooth_featured <= model.smooth_limit);
   }
+}
+
+TEST_CASE("rocker arm: concave sharp edges in valleys", "[features][cad][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  // The model the default weak ratio was chosen on (with block): these are
+  // the levels achieved, not scores on unseen data.  Goal 90 % for concave
+  // edges, not met: 73 % (30 % at the former weak ratio 0.8).
+  const Mesh m = read_shared("cad/rocker_arm.off");
+  const auto c = RS::classify_features(m);
+  const T::Sharp_edge_scores s = T::sharp_edge_scores(m, c, 30., 2. * c.radii.back());
+  INFO("covered " << s.covered << ", convex in ridges " << s.convex_in_ridges << ", concave in valleys "
+                  << s.concave_in_valleys);
+  CHECK(s.covered >= 0.95);
+  CHECK(s.convex_in_ridges >= 0.9);
+  CHECK(s.concave_in_valleys >= 0.7);
 }
 
 TEST_CASE("stars of random proportions: one prong per arm tip, none on the body", "[features][prongs]")
@@ -257,8 +346,7 @@ TEST_CASE("stars of random proportions: one prong per arm tip, none on the body"
 TEST_CASE("hands: one prong per finger", "[features][prongs]")
 {
   T::Seeded_random rnd(9u);
-  double found = 0., total = 0.;
-  for(int h = 0; h < 2; ++h) {
+  for(int h = 0; h < 3; ++h) {
     std::vector<double> lengths;
     const std::size_t fingers = 4 + std::size_t(h % 2);
     for(std::size_t i = 0; i < fingers; ++i) lengths.push_back(1.2 + 0.8 * rnd.uniform());
@@ -266,22 +354,33 @@ TEST_CASE("hands: one prong per finger", "[features][prongs]")
     const Mesh m = T::soup_to_mesh<Mesh>(hand(lengths, 0.16, 0.08, tips));
     const auto c = RS::classify_features(m);
     INFO("hand " << h << " with " << fingers << " fingers, " << num_vertices(m) << " vertices");
-    found += check_one_prong_per_tip(prong_tops(m, c), tips, 0.6, false) * double(fingers);
-    total += double(fingers);
+    check_one_prong_per_tip(prong_tops(m, c), tips, 0.6);
   }
-  // Not met in full: marching-tetrahedra hands are faceted, their palm is a
-  // feature region and some finger tips are not found (see the WARN line for the count).
-  WARN("hands: " << found << " of " << total << " fingers have exactly one prong");
-  CHECK_NOFAIL(found == total);
-  CHECK(found >= 0.4 * total); // a floor against regressions, not the goal
 }
 
-TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs]")
+TEST_CASE("dragon and bunny: prongs are limbs, not the body", "[features][prongs][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
+  REQUIRE_SHARED_DATA();
+  for(const char* name : {"cad/dragon.off", "articulated/bunny.off"}) {
+    const Mesh m = read_shared(name);
+    const auto c = RS::classify_features(m);
+    const double total = PMP::area(m);
+    INFO(name);
+    for(const auto& r : c.regions)
+      if(r.kind == RS::Feature_kind::prong) CHECK(r.area < 0.25 * total);
+    if(std::string(name) == "articulated/bunny.off") {
+      // The ears: two prongs whose tops lie in the highest tenth of the bunny (y up).
+      const CGAL::Bbox_3 box = PMP::bbox(m);
+      const std::vector<T::Point_3> tops = prong_tops(m, c);
+      CHECK(tops.size() == 2u);
+      for(const auto& t : tops) CHECK(t.y() > box.ymax() - 0.1 * (box.ymax() - box.ymin()));
+    }
   }
+}
+
+TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[features][prongs][shared]")
+{
+  REQUIRE_SHARED_DATA();
   const Mesh m = read_shared("segmentation/off/121.off");
   const auto c = RS::classify_features(m);
   const std::vector<T::Point_3> tops = prong_tops(m, c);
@@ -296,7 +395,43 @@ TEST_CASE("the Princeton octopus has a prong in at least 7 of its 8 arms", "[fea
   CHECK(tops.size() <= 8u);
 }
 
-TEST_CASE("classification is invariant under similarity and re-ordering; mesh types agree", "[features][invariance]")
+// Per face of `soup` (old numbering): the kind of its region, or -1; with
+// `perm`, the classification is of the permuted soup.
+template <class Classification>
+std::vector<int> kinds_by_face(const Classification& c, std::size_t faces, const T::Permuted_soup* perm = nullptr)
+{
+  std::vector<int> k(faces, -1);
+  for(std::size_t f = 0; f < faces; ++f) {
+    const int r = c.face_region[perm ? perm->face_map[f] : f];
+    if(r >= 0) k[f] = int(c.regions[std::size_t(r)].kind);
+  }
+  return k;
+}
+
+// The classification of every re-ordering of `soup` (vertices, faces and each
+// face's first corner) gives each face the same kind and each kind the same
+// number of regions.
+void check_reordering_invariance(const T::Soup& soup, std::uint32_t seed, std::uint32_t orders = 2)
+{
+  const auto ref = RS::classify_features(T::soup_to_mesh<Mesh>(soup));
+  const std::vector<int> want = kinds_by_face(ref, soup.triangles.size());
+  std::size_t ridges = 0, valleys = 0;
+  for(int k : want) ridges += k == int(RS::Feature_kind::ridge), valleys += k == int(RS::Feature_kind::valley);
+  for(std::uint32_t s = seed; s < seed + orders; ++s) {
+    const T::Permuted_soup perm = T::permute_soup(soup, s);
+    const auto b = RS::classify_features(T::soup_to_mesh<Mesh>(perm.soup));
+    const std::vector<int> got = kinds_by_face(b, soup.triangles.size(), &perm);
+    std::size_t differ = 0;
+    for(std::size_t f = 0; f < want.size(); ++f) differ += got[f] != want[f];
+    INFO("seed " << s << ": " << ridges << " ridge faces, " << valleys << " valley faces in the reference");
+    CHECK(differ == 0u);
+    for(auto k : {RS::Feature_kind::ridge, RS::Feature_kind::valley, RS::Feature_kind::prong,
+                  RS::Feature_kind::bridge, RS::Feature_kind::tunnel, RS::Feature_kind::unknown})
+      CHECK(b.count(k) == ref.count(k));
+  }
+}
+
+TEST_CASE("classification is invariant under similarity; mesh types agree", "[features][invariance]")
 {
   const T::Soup soup = T::star(5, 48, 2., 0.3);
   const Mesh m = T::soup_to_mesh<Mesh>(soup);
@@ -304,21 +439,61 @@ TEST_CASE("classification is invariant under similarity and re-ordering; mesh ty
   Mesh moved = m;
   T::apply_similarity(moved, 3u, T::Vector_3(-1., 4., 2.), 0.25);
   const auto a = RS::classify_features(moved);
-  CHECK(a.face_region == ref.face_region);
-  const T::Permuted_soup perm = T::permute_soup(soup, 17u);
-  const Mesh shuffled = T::soup_to_mesh<Mesh>(perm.soup);
-  const auto b = RS::classify_features(shuffled);
-  // Prongs and the featured faces do not depend on the numbering; the
-  // split of the rest into ridges and valleys may (ties in the thinning and
-  // label propagation orders follow the vertex numbering).
-  CHECK(b.count(RS::Feature_kind::prong) == ref.count(RS::Feature_kind::prong));
-  std::size_t same = 0;
-  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
-    same += (ref.face_region[f] >= 0) == (b.face_region[perm.face_map[f]] >= 0);
-  CHECK(same == soup.triangles.size());
+  // Same kinds face by face (the regions' ids are an enumeration order whose
+  // ties follow the geometry's coordinates, which a rotation changes).
+  CHECK(kinds_by_face(a, soup.triangles.size()) == kinds_by_face(ref, soup.triangles.size()));
+  CHECK(a.regions.size() == ref.regions.size());
   const Polyhedron poly = T::soup_to_mesh<Polyhedron>(soup);
   const auto c = RS::classify_features(poly);
   CHECK(c.face_region == ref.face_region);
+}
+
+// The classification of `soup` scaled by 1e-3 and by 1e5: the same kind on
+// every face; areas, lengths, radii and the unit in the input's unit.
+void check_scale_invariance(const T::Soup& soup)
+{
+  const auto ref = RS::classify_features(T::soup_to_mesh<Mesh>(soup));
+  const std::vector<int> want = kinds_by_face(ref, soup.triangles.size());
+  for(double scale : {1e-3, 1e5}) {
+    T::Soup scaled = soup;
+    for(auto& p : scaled.points) p = T::Point_3(p.x() * scale, p.y() * scale, p.z() * scale);
+    const auto c = RS::classify_features(T::soup_to_mesh<Mesh>(scaled));
+    INFO("scale " << scale);
+    CHECK(kinds_by_face(c, soup.triangles.size()) == want);
+    REQUIRE(c.regions.size() == ref.regions.size());
+    CHECK(c.unit_length == Approx(ref.unit_length * scale).epsilon(1e-9));
+    REQUIRE(c.radii.size() == ref.radii.size());
+    for(std::size_t k = 0; k < c.radii.size(); ++k) CHECK(c.radii[k] == Approx(ref.radii[k] * scale).epsilon(1e-9));
+    for(std::size_t i = 0; i < c.regions.size(); ++i) {
+      CHECK(c.regions[i].area == Approx(ref.regions[i].area * scale * scale).epsilon(1e-9));
+      CHECK(c.regions[i].boundary_length == Approx(ref.regions[i].boundary_length * scale).epsilon(1e-9));
+      CHECK(c.regions[i].skeleton_length == Approx(ref.regions[i].skeleton_length * scale).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("classification is invariant under uniform scale (1e-3, 1e5)", "[features][invariance][scale]")
+{
+  check_scale_invariance(T::star(4, 48, 2., 0.3));
+}
+
+TEST_CASE("the block's classification is invariant under uniform scale (1e-3, 1e5)",
+          "[features][invariance][scale][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  check_scale_invariance(T::mesh_to_soup(read_shared("cad/block.off")));
+}
+
+TEST_CASE("re-ordering the vertices and faces changes no face's kind", "[features][invariance]")
+{
+  check_reordering_invariance(T::star(5, 48, 2., 0.3), 17u);
+}
+
+TEST_CASE("re-ordering the block and the rocker arm changes no face's kind", "[features][invariance][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  check_reordering_invariance(T::mesh_to_soup(read_shared("cad/block.off")), 3u);
+  check_reordering_invariance(T::mesh_to_soup(read_shared("cad/rocker_arm.off")), 5u, 1u);
 }
 
 TEST_CASE("bad parameters of the classification are rejected", "[features]")
@@ -328,6 +503,12 @@ TEST_CASE("bad parameters of the classification are rejected", "[features]")
   o.strong_ratio = 0.9;
   o.weak_ratio = 0.5;
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(o)), RS::Bad_input);
+  RS::Feature_classification_options share;
+  share.prong_max_share = 0.;
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(share)), RS::Bad_input);
+  RS::Feature_classification_options longest;
+  longest.prong_max_area_factor = 0.5; // below prong_area_factor
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(longest)), RS::Bad_input);
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::invariant_radii(std::vector<double>{-1.})), RS::Bad_input);
 }
 
@@ -368,12 +549,9 @@ TEST_CASE("prong dilation followed by the matching erosion returns the shape", "
   CHECK(worst < 0.01 * diag);
 }
 
-TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[features][editing]")
+TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[features][editing][shared]")
 {
-  if(!have_shared_data()) {
-    WARN("shared data absent (" << REEB_SKELETON_SHARED_DIR << "): skipped");
-    return;
-  }
+  REQUIRE_SHARED_DATA();
   Mesh m = read_shared("cad/fandisk.off");
   const Mesh original = m;
   const auto c = RS::classify_features(m);

@@ -84,7 +84,8 @@ struct Feature_classification
 /// two positive vertices; closing by `closing_rings`; components smaller
 /// than `min_region_area` removed and holes as small filled); multi-scale
 /// prongs; per region: skeleton by ordered thinning and pruning, then the
-/// class: prong (one loop, `A > prong_area_factor * l_b^2 / 2 pi`, a top with
+/// class: prong (one loop, `prong_area_factor < 2 pi A / l_b^2 < prong_max_area_factor`,
+/// less than `prong_max_share` of its component, a top with
 /// R1 and R3 `f_com > round_compactness / 4 pi`), bridge/tunnel (two loops
 /// of a tube), else split by the sign of the integral mean curvature into
 /// ridges (convex) and valleys (concave).
@@ -93,8 +94,10 @@ struct Feature_classification
 /// `reference_length`, `number_of_threads` (as for `Integral_invariants`);
 /// `feature_options` (a `Feature_classification_options`, the thresholds
 /// above); `vertex_point_map`.  Preconditions as the package's other methods
-/// (`check_input`), `Bad_input` otherwise.  Deterministic; invariant under
-/// rigid motion, uniform scale and vertex re-ordering (up to ties).
+/// (`check_input`), `Bad_input` otherwise.  Deterministic; the kind of every
+/// face is invariant under re-ordering of the vertices and faces (ties are
+/// broken by the geometry, not by the numbering), and under rigid motion and
+/// uniform scale up to rounding.
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 auto classify_features(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
@@ -118,7 +121,7 @@ auto classify_features(const TriangleMesh& tm, const NamedParameters& np = param
   const internal::Triangle_arrays& t = invariants.triangles();
   result.unit_length = invariants.embedding().unit / a.scale;
   result.radii = invariants.radii();
-  const internal::Feature_classifier classifier(a, t, invariants.samples(), invariants.embedding().unit, options);
+  const internal::Feature_classifier classifier(a, t, invariants.samples(), invariants.embedding(), options);
   const internal::Index_classification c = classifier.run();
   timer.done("regions and classification");
 

@@ -9,12 +9,15 @@
 #define REEB_SKELETON_FEATURES_INTERNAL_CLASSIFY_REGIONS_H
 
 #include <Reeb_skeleton/Curvature/Integral_invariants.h>
+#include <Reeb_skeleton/Features/internal/boundary_smoothing.h>
+#include <Reeb_skeleton/Features/internal/canonical_order.h>
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/Features/internal/region_shape.h>
 #include <Reeb_skeleton/exceptions.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 #include <string>
 #include <vector>
@@ -52,8 +55,11 @@ struct Feature_classification_options
 {
   /// R1, strong: `d_min / r` below this at some radius makes a vertex surely featured.
   double strong_ratio = 0.6;
-  /// R1, weak (hysteresis): vertices below this may extend a strongly featured region.
-  double weak_ratio = 0.8;
+  /// R1, weak (hysteresis): vertices below this may extend a strongly
+  /// featured region.  Chosen on `rocker_arm` and `block` (0.75 against 0.8:
+  /// concave sharp edges in valleys 74 % instead of 30 % on the rocker arm,
+  /// the same coverage of the block's sharp edges).
+  double weak_ratio = 0.75;
   /// R3: `f_com > round_compactness / (4 pi)` (at the largest radius) marks a round top.
   double round_compactness = 0.9;
   /// Rings of the morphological closing of the weak set.
@@ -65,10 +71,28 @@ struct Feature_classification_options
   double ridge_skeleton_ratio = 0.2;
   /// A prong has area A > prong_area_factor * l_b^2 / (2 pi).
   double prong_area_factor = 1.;
+  /// ... and A < prong_max_area_factor * l_b^2 / (2 pi): a prong is a limb at
+  /// most about this many times longer than its radius (a tube of radius rho
+  /// and length l has A * 2 pi / l_b^2 = l / rho + 1; the octopus's arms: 6 -
+  /// 17).  A noisy scan, where nearly everything responds, otherwise grows a
+  /// "prong" over its whole body from one small loop (dragon: 21,000).
+  double prong_max_area_factor = 40.;
+  /// ... and a prong covers less than this share of its connected component's
+  /// area (a limb stands on a larger body; the shapes measured: fingers 5 -
+  /// 12 %, octopus arms 4 - 8 %, legs of the armadillo and the cat 16 - 17 %).
+  double prong_max_share = 0.25;
   /// Multi-scale prong detection: the weak ratio is scaled by these factors,
   /// from strict to loose; a prong is kept at the largest scale before it
   /// merges into a region that is not a prong.
   std::vector<double> prong_scales = {0.6, 0.8, 1.};
+  /// Boundary smoothing in R^6 (SPEC 4.5): projected gradient steps on the
+  /// tension-spline energy of every boundary loop of the regions that are
+  /// not prongs (0: none), then snapping to mesh edges.
+  unsigned boundary_smoothing_iterations = 10;
+  /// Weight of the first differences (tension) against the second (bending).
+  double boundary_tension = 0.5;
+  /// Weight of the distance to the input loop (keeps the loop from shrinking).
+  double boundary_fidelity = 0.1;
 };
 
 namespace internal {
@@ -82,8 +106,12 @@ inline void check_classification_options(const Feature_classification_options& o
   if(!(o.min_region_area >= 0.) || !std::isfinite(o.min_region_area)) bad("min_region_area must be >= 0");
   if(!(o.ridge_skeleton_ratio >= 0.) || !std::isfinite(o.ridge_skeleton_ratio)) bad("ridge_skeleton_ratio must be >= 0");
   if(!(o.prong_area_factor > 0.) || !std::isfinite(o.prong_area_factor)) bad("prong_area_factor must be > 0");
+  if(!(o.prong_max_area_factor > o.prong_area_factor)) bad("need prong_max_area_factor > prong_area_factor");
+  if(!(o.prong_max_share > 0. && o.prong_max_share <= 1.)) bad("prong_max_share must lie in (0, 1]");
   for(double s : o.prong_scales)
     if(!(s > 0.) || !std::isfinite(s)) bad("prong_scales must be positive");
+  if(!(o.boundary_tension >= 0.) || !std::isfinite(o.boundary_tension)) bad("boundary_tension must be >= 0");
+  if(!(o.boundary_fidelity >= 0.) || !std::isfinite(o.boundary_fidelity)) bad("boundary_fidelity must be >= 0");
 }
 
 struct Index_feature_region
@@ -110,10 +138,13 @@ public:
   typedef Mesh_arrays::index index;
 
   Feature_classifier(const Mesh_arrays& a, const Triangle_arrays& t,
-                     const std::vector<std::vector<Integral_invariant_sample> >& samples, double unit,
+                     const std::vector<std::vector<Integral_invariant_sample> >& samples, const Fs_embedding& e,
                      const Feature_classification_options& o)
-    : a_(a), t_(t), o_(o), area_(face_areas(a, t)), unit_(unit)
+    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit)
   {
+    const double unit = e.unit;
+    area_.resize(t.number_of_faces());
+    for(index f = 0; f < t.number_of_faces(); ++f) area_[f] = rank_.area(a, f);
     const index n = t.number_of_vertices;
     ratio_.assign(n, 1.);
     round_.assign(n, 0);
@@ -127,6 +158,9 @@ public:
       h_[v] = middle[v].mean_curvature;
     }
     min_area_ = o.min_region_area * unit * unit;
+    const index nc = face_components(t, Face_set(t.number_of_faces(), 1), 1, component_);
+    component_area_.assign(nc, 0.);
+    for(index f = 0; f < t.number_of_faces(); ++f) component_area_[component_[f]] += area_[f];
   }
 
   Index_classification run() const
@@ -149,6 +183,10 @@ public:
     }
     for(index f = 0; f < t_.number_of_faces(); ++f) selected[f] = selected[f] && !taken[f];
     flip_small_components(t_, area_, selected, 1, min_area_);
+    if(o_.boundary_smoothing_iterations > 0) {
+      smooth_boundaries(selected, taken);
+      flip_small_components(t_, area_, selected, 1, min_area_);
+    }
     std::vector<index> comp;
     const index nc = face_components(t_, selected, 1, comp);
     std::vector<std::vector<index> > members(nc);
@@ -181,15 +219,49 @@ public:
   }
 
 private:
+  /// Replaces every patch of `selected` by its boundary-smoothed version
+  /// (`Boundary_smoother`); prong faces (`taken`) stay out.  Patches go in
+  /// rank order of their first face, each blocking the faces of those before.
+  void smooth_boundaries(Face_set& selected, const Face_set& taken) const
+  {
+    const index nf = t_.number_of_faces();
+    std::vector<index> comp;
+    const index nc = face_components(t_, selected, 1, comp);
+    std::vector<std::vector<index> > members(nc);
+    for(index f = 0; f < nf; ++f)
+      if(comp[f] >= 0) members[comp[f]].push_back(f);
+    for(auto& m : members)
+      std::sort(m.begin(), m.end(), [&](index f, index g) { return rank_.face_less(f, g); });
+    std::sort(members.begin(), members.end(), [&](const std::vector<index>& x, const std::vector<index>& y) {
+      return rank_.face_less(x.front(), y.front());
+    });
+    Boundary_smoothing_weights w;
+    w.iterations = o_.boundary_smoothing_iterations;
+    w.tension = o_.boundary_tension;
+    w.fidelity = o_.boundary_fidelity;
+    const Boundary_smoother smooth(a_, t_, rank_, e_, w);
+    Face_set blocked(taken), out(nf, 0);
+    for(const auto& m : members) {
+      Face_set others(blocked);
+      for(index f : m) others[f] = 0;
+      // The other patches are blocked too: a patch may not grow into them.
+      for(index f = 0; f < nf; ++f) others[f] = others[f] || (selected[f] && comp[f] != comp[m.front()]);
+      const Face_set s = smooth(m, others);
+      for(index f = 0; f < nf; ++f)
+        if(s[f] && !blocked[f]) out[f] = 1, blocked[f] = 1;
+    }
+    selected.swap(out);
+  }
+
   Index_feature_region describe(const std::vector<index>& faces) const
   {
     Face_set in(t_.number_of_faces(), 0);
     for(index f : faces) in[f] = 1;
     Index_feature_region r;
-    r.shape = region_shape(a_, t_, area_, faces, in);
+    r.shape = region_shape(a_, t_, rank_, area_, faces, in);
     double hs = 0.;
     for(index f : faces)
-      hs += area_[f] * (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+      hs += area_[f] * rank_.corner_sum(f, h_) / 3.;
     r.convexity = r.shape.area > 0. ? hs / r.shape.area : 0.;
     r.skeleton_ratio = r.shape.boundary_length > 0. ? r.shape.skeleton_length / r.shape.boundary_length : 0.;
     return r;
@@ -203,15 +275,23 @@ private:
     double best_h = -infinity();
     for(index f : s.faces)
       for(index v : t_.vertex[f])
-        if(round_[v] && ratio_[v] < o_.strong_ratio && h_[v] > best_h) best_h = h_[v], best = v;
+        if(round_[v] && ratio_[v] < o_.strong_ratio &&
+           (h_[v] > best_h || (h_[v] == best_h && rank_.vertex_less(v, best))))
+          best_h = h_[v], best = v;
     return best;
   }
 
+  /// One loop, convex, longer than a hemisphere and not longer than a limb
+  /// (`prong_max_area_factor`), less than `prong_max_share` of its
+  /// connected component, and a top.
   bool is_prong(const Index_feature_region& r) const
   {
     const double lb = r.shape.boundary_length;
-    return r.shape.loops.size() == 1 && r.convexity > 0. &&
-           r.shape.area > o_.prong_area_factor * lb * lb / (2. * pi) && top_of(r.shape) >= 0;
+    const double hemisphere = lb * lb / (2. * pi);
+    return r.shape.loops.size() == 1 && r.convexity > 0. && r.shape.area > o_.prong_area_factor * hemisphere &&
+           r.shape.area < o_.prong_max_area_factor * hemisphere && !r.shape.faces.empty() &&
+           r.shape.area < o_.prong_max_share * component_area_[component_[r.shape.faces.front()]] &&
+           top_of(r.shape) >= 0;
   }
 
   /// Classifies one edge-connected patch; appends its region(s).
@@ -273,26 +353,41 @@ private:
 
   /// Per face of the patch: 1 convex, 0 concave, by the sign of H; faces
   /// flatter than `flat_curvature` (|H| below it, 1 / unit length) take the
-  /// label of the nearest decided face (breadth-first over the patch), since
-  /// beside a sharp edge their sign is noise.
+  /// label of the nearest decided face (distance between face centroids
+  /// over the patch, ties by face rank), since beside a sharp edge their sign
+  /// is noise.  A breadth-first order would follow the face numbering.
   Face_set convexity_labels(const std::vector<index>& faces) const
   {
     Face_set convex(t_.number_of_faces(), 0);
     std::vector<signed char> label(t_.number_of_faces(), -2); // -2 outside, -1 undecided
-    std::vector<index> queue;
+    std::vector<std::int64_t> dist(t_.number_of_faces(), INT64_MAX);
+    const double q = quantum(unit_);
+    typedef std::pair<std::int64_t, index> Entry; // (quantised distance, face rank)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+    std::vector<index> sorted(faces); // the area sum in rank order: the flat patch's sign must not follow the numbering
+    std::sort(sorted.begin(), sorted.end(), [&](index f, index g) { return rank_.face_less(f, g); });
     double total = 0.;
-    for(index f : faces) {
-      const double h = (h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]]) / 3.;
+    for(index f : sorted) {
+      const double h = rank_.corner_sum(f, h_) / 3.;
       total += h * area_[f];
       label[f] = std::abs(h) < flat_curvature ? -1 : (h > 0. ? 1 : 0);
-      if(label[f] >= 0) queue.push_back(f);
+      if(label[f] >= 0) dist[f] = 0, heap.emplace(0, rank_.face_rank[f]);
     }
-    if(queue.empty()) // a flat patch: one label for all
-      for(index f : faces) label[f] = total > 0., queue.push_back(f);
-    for(std::size_t head = 0; head < queue.size(); ++head) {
-      const index f = queue[head];
-      for(index g : t_.neighbour[f])
-        if(g >= 0 && label[g] == -1) label[g] = label[f], queue.push_back(g);
+    if(heap.empty()) // a flat patch: one label for all
+      for(index f : faces) label[f] = total > 0., dist[f] = 0;
+    std::vector<char> done(t_.number_of_faces(), 0);
+    while(!heap.empty()) {
+      const Entry e = heap.top();
+      heap.pop();
+      const index f = rank_.face_by_rank[e.second];
+      if(done[f]) continue;
+      done[f] = 1;
+      const Vec3 cf = rank_.centroid(a_, f);
+      for(index g : t_.neighbour[f]) {
+        if(g < 0 || label[g] == -2 || done[g]) continue;
+        const std::int64_t d = e.first + quantised(norm(rank_.centroid(a_, g) - cf), q);
+        if(d < dist[g]) dist[g] = d, label[g] = label[f], heap.emplace(d, rank_.face_rank[g]);
+      }
     }
     for(index f : faces) convex[f] = label[f] == 1;
     return convex;
@@ -334,12 +429,14 @@ private:
       if(top_comp[f] >= 0) tops[top_comp[f]].push_back(f);
     std::vector<Vec3> centroid(nf);
     for(index f = 0; f < nf; ++f)
-      centroid[f] = (1. / 3.) * (a_.point[t_.vertex[f][0]] + a_.point[t_.vertex[f][1]] + a_.point[t_.vertex[f][2]]);
+      centroid[f] = rank_.centroid(a_, f);
 
     std::vector<std::vector<index> > candidates;
-    std::vector<double> dist(nf, infinity());
+    // Distances on a grid (`quantised`): ties up to rounding go by face rank, not by numbering.
+    const double q = quantum(unit_);
+    std::vector<std::int64_t> dist(nf, INT64_MAX);
     Face_set grown(nf, 0);
-    typedef std::pair<double, index> Entry;
+    typedef std::pair<std::int64_t, index> Entry; // (quantised distance, face rank)
     for(index c = 0; c < nt; ++c) {
       std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
       std::vector<index> touched, order;
@@ -348,47 +445,56 @@ private:
       index seed = tops[c].front();
       double seed_h = -infinity();
       for(index f : tops[c]) {
-        const double h = h_[t_.vertex[f][0]] + h_[t_.vertex[f][1]] + h_[t_.vertex[f][2]];
-        if(h > seed_h) seed_h = h, seed = f;
+        const double h = rank_.corner_sum(f, h_);
+        if(h > seed_h || (h == seed_h && rank_.face_less(f, seed))) seed_h = h, seed = f;
       }
-      dist[seed] = 0., heap.emplace(0., seed), touched.push_back(seed);
+      dist[seed] = 0, heap.emplace(0, rank_.face_rank[seed]), touched.push_back(seed);
       double boundary = 0., area = 0., best = 0.;
+      const double body = component_area_[component_[seed]];
       std::vector<double> fronts;
       std::size_t stop = 0;
       bool widened = false;
       while(!heap.empty() && !widened) {
         const Entry e = heap.top();
         heap.pop();
-        const index f = e.second;
+        const index f = rank_.face_by_rank[e.second];
         if(e.first > dist[f] || grown[f]) continue;
         grown[f] = 1;
         order.push_back(f);
-        for(int k = 0; k < 3; ++k) {
+        const int k0 = t_.corner(f, rank_.corners[f][0]); // the sides in an order of the geometry
+        for(int j = 0; j < 3; ++j) {
+          const int k = (k0 + j) % 3;
           const index g = t_.neighbour[f][k];
           const double l = norm(a_.point[t_.vertex[f][k]] - a_.point[t_.vertex[f][(k + 1) % 3]]);
           boundary += (g >= 0 && grown[g]) ? -l : l;
           if(g < 0 || !sel[g] || grown[g]) continue;
-          const double d = e.first + norm(centroid[g] - centroid[f]);
+          const std::int64_t d = e.first + quantised(norm(centroid[g] - centroid[f]), q);
           if(d < dist[g]) {
-            if(!std::isfinite(dist[g])) touched.push_back(g);
-            dist[g] = d, heap.emplace(d, g);
+            if(dist[g] == INT64_MAX) touched.push_back(g);
+            dist[g] = d, heap.emplace(d, rank_.face_rank[g]);
           }
         }
         area += area_[f];
         fronts.push_back(boundary);
-        if(fronts.size() >= 64) { // (a young front is ragged: no test before)
+        // The base test starts once some prefix is longer than a hemisphere:
+        // before, the front is still widening over the top's cap, and a
+        // young front is ragged (64 faces at least).
+        if(fronts.size() >= 64 && best * 2. * pi > o_.prong_area_factor) {
           std::vector<double> sorted(fronts);
           std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
           if(boundary > 2. * sorted[sorted.size() / 2]) widened = true;
         }
         // The most prong-like prefix: largest A / l_b^2 (grows along a limb, drops at its base).
-        if(!widened && boundary > 0. && area / (boundary * boundary) > best)
-          best = area / (boundary * boundary), stop = order.size();
+        // Only limb-like prefixes count (below `prong_max_area_factor`, less
+        // than `prong_max_share` of the component): past them the growth covers a body.
+        const double ratio = boundary > 0. ? area / (boundary * boundary) : 0.;
+        if(!widened && ratio > best && ratio * 2. * pi < o_.prong_max_area_factor && area < o_.prong_max_share * body)
+          best = ratio, stop = order.size();
         // Eight times past the best prefix: give up, this is a body, not a
         // limb; it bounds the cost of the tops on flat parts.
         if(order.size() >= 1024 && order.size() > 8 * stop) break;
       }
-      for(index f : touched) dist[f] = infinity(), grown[f] = 0;
+      for(index f : touched) dist[f] = INT64_MAX, grown[f] = 0;
       order.resize(stop);
       if(order.empty()) continue;
       // The area test first: it needs no region shape (most candidates fail it).
@@ -397,8 +503,8 @@ private:
       candidates.push_back(std::move(order));
     }
     // Largest first; a candidate overlapping an accepted prong is dropped.
-    std::sort(candidates.begin(), candidates.end(), [](const std::vector<index>& x, const std::vector<index>& y) {
-      return x.size() != y.size() ? x.size() > y.size() : x < y;
+    std::sort(candidates.begin(), candidates.end(), [&](const std::vector<index>& x, const std::vector<index>& y) {
+      return x.size() != y.size() ? x.size() > y.size() : rank_.face_less(x.front(), y.front()); // distinct seeds
     });
     std::vector<Face_set> prongs;
     Face_set taken(nf, 0);
@@ -416,10 +522,14 @@ private:
   const Mesh_arrays& a_;
   const Triangle_arrays& t_;
   Feature_classification_options o_;
+  Canonical_order rank_;
+  const Fs_embedding& e_;
   std::vector<double> area_;
   double unit_;
   double min_area_ = 0.;
   std::vector<double> ratio_, h_;
+  std::vector<index> component_;      ///< connected component of every face
+  std::vector<double> component_area_;
   std::vector<char> round_;
 };
 
