@@ -403,7 +403,10 @@ std::vector<std::size_t> read_seg(const std::string& path)
 void check_repair_outputs(const std::string& mesh, std::size_t expected_changes)
 {
   const std::string d = cli_temp_dir();
-  const Cli_run r = run_cli(quoted(mesh) + " --quiet --repair --json " + quoted(d + "/r.json") + " --segmentation " +
+  // Without the connected-parts clean-up a face is in the part of one of its
+  // vertices (its last swept one), which checks the face numbering below;
+  // the clean-up is tested on its own (test_stress, test_quality).
+  const Cli_run r = run_cli(quoted(mesh) + " --quiet --repair --no-connected-parts --json " + quoted(d + "/r.json") + " --segmentation " +
                             quoted(d + "/r.seg") + " --ply " + quoted(d + "/r.ply"));
   INFO(mesh << ": " << r.err);
   REQUIRE(r.code == 0);

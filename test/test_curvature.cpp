@@ -248,7 +248,11 @@ TEST_CASE("Tailor special cases: ball larger than the shape, several curves", "[
   // A thin tube (torus of radii 3 and 0.2) in a ball of radius 1 centred on it:
   // the ball holds a piece of tube bounded by two loops of about 2 pi 0.2 each.
   Mesh tube = mesh(S::torus(120, 24, 3., 0.2));
-  RS::Tailor_curvature<Mesh> t(tube, RS::parameters::reference_length(1.).tailor_radii(std::vector<double>{1.}));
+  // Every vertex measured on its own ball (no geodesic sample: the radius is
+  // 6 mean edge lengths, above the default tailor_sampling of 4), so that
+  // the torus's symmetry holds exactly.
+  RS::Tailor_curvature<Mesh> t(
+    tube, RS::parameters::reference_length(1.).tailor_radii(std::vector<double>{1.}).tailor_sampling(1e9));
   const RS::Tailor_sample x = t.samples_at(0)[0];
   CHECK(x.curves == 2);
   CHECK((x.flags & RS::tailor_several_curves) != 0);
@@ -260,7 +264,7 @@ TEST_CASE("Tailor special cases: ball larger than the shape, several curves", "[
   // vertex's place around the tube (j of vertex i * 24 + j); the value at
   // vertex 0 is the class's (the ball's radius followed reference_length).
   std::vector<std::vector<double> > a;
-  RS::tailor_angles(tube, std::vector<double>{1.}, a, RS::parameters::reference_length(1.));
+  RS::tailor_angles(tube, std::vector<double>{1.}, a, RS::parameters::reference_length(1.).tailor_sampling(1e9));
   REQUIRE(a.size() == 1);
   REQUIRE(a[0].size() == num_vertices(tube));
   double asymmetry = 0.;

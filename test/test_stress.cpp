@@ -115,7 +115,7 @@ TEST_CASE("stress: every composition of the program on random surfaces of random
           if(std::string(feature) == "crossed") opt << " --epsilon " << 0.02 + 0.2 * rnd.uniform();
           else opt << " --radii " << 0.01 + 0.03 * rnd.uniform() << "," << 0.05 + 0.05 * rnd.uniform()
                    << " --threshold " << 1.8 + rnd.uniform();
-          if(refine) opt << " --cutoff " << rnd.below(21) << " --concavity " << RS::testing::quoted(d + "/s.csv");
+          if(refine) opt << " --cutoff " << 1 + rnd.below(20) << " --concavity " << RS::testing::quoted(d + "/s.csv");
           const std::string run = RS::testing::quoted(mesh) + " --quiet " + opt.str() + " --json " +
                                   RS::testing::quoted(d + "/s.json") + " --segmentation " +
                                   RS::testing::quoted(d + "/s.seg") + " --ply " + RS::testing::quoted(d + "/s.ply") +

@@ -38,6 +38,17 @@ namespace Reeb_skeleton {
 
 namespace internal {
 
+// The kinematic method keeps the paper's 1-ring extrema by default
+// (`extrema_rule` chooses): its robustness was measured with them, and the
+// persistent rule, the skeletons' default since issue 10, lowers the
+// Spearman correlation of mu under a punched hole on the cat from 0.93 to
+// 0.83 (test_kinematic).
+template <class NamedParameters>
+Extrema_rule kinematic_extrema_rule(const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::extrema_rule), Extrema_rule::literal);
+}
+
 /// The boundary refinement named by `np`: `refinement_policy(np)`, or
 /// `Concave_boundary_refinement` with `boundary_window`, `boundary_levels`,
 /// `boundary_smoothing`, switched by `refine_boundaries` (default true).
@@ -264,7 +275,9 @@ Skeleton_result<TriangleMesh> kinematic_reeb_graph(const TriangleMesh& tm,
   internal::reject_kinematic_conflicts<NamedParameters>();
   auto crossed = [&] {
     return Crossed_extrema_features(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
-                                    choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
+                                    choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
+                                    internal::kinematic_extrema_rule(np),
+                                    choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
   };
   auto intervals = [&] {
     return Interval_graph(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
@@ -408,7 +421,9 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   Kinematic_sequence_result<TriangleMesh> out;
   const double epsilon = choose_parameter(get_parameter(np, internal_np::epsilon), 0.05);
   const Crossed_extrema_features features(epsilon,
-                                          choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8));
+                                          choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
+                                          internal::kinematic_extrema_rule(np),
+                                          choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
   const Mean_diffusion_eccentricity mapping;
   const Interval_graph builder(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
   const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), true);

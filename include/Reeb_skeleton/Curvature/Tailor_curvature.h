@@ -759,7 +759,7 @@ private:
 /// (relative to the reference length of `Tailor_curvature`):
 /// `angles[r][v]` for radius `r` and vertex index `v` (the mesh's default
 /// vertex index map).  Named parameters: `vertex_point_map`, `reference_length`,
-/// `number_of_threads`.
+/// `number_of_threads`, `tailor_sampling` (as for `Tailor_curvature`).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void tailor_angles(const TriangleMesh& tm, const std::vector<double>& relative_radii,
                    std::vector<std::vector<double> >& angles,
@@ -774,7 +774,9 @@ void tailor_angles(const TriangleMesh& tm, const std::vector<double>& relative_r
     make_mesh_arrays(tm, vpm, CGAL::get_initialized_vertex_index_map(tm)));
   const double reference = choose_parameter(get_parameter(np, internal_np::reference_length), -1.);
   const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
-  Tailor_curvature<TriangleMesh>(tm, arrays, relative_radii, reference, threads).angles(angles);
+  const double sampling = choose_parameter(get_parameter(np, internal_np::tailor_sampling),
+                                           Tailor_curvature<TriangleMesh>::default_sampling());
+  Tailor_curvature<TriangleMesh>(tm, arrays, relative_radii, reference, threads, sampling).angles(angles);
 }
 
 } // namespace Reeb_skeleton

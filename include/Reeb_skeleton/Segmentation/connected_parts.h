@@ -184,6 +184,9 @@ inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vect
 {
   std::size_t moved = make_labels_connected(vertex_adjacency(a), g.owner);
   if(moved == 0) return 0;
+  // A node that owns no vertex (a hole's boundary node, or one emptied here)
+  // keeps the value range and point its builder gave it.
+  const std::vector<Region_node> before = g.nodes;
   for(Region_node& d : g.nodes) {
     d.vertices.clear();
     d.f_min = std::numeric_limits<double>::infinity(), d.f_max = -std::numeric_limits<double>::infinity();
@@ -197,6 +200,11 @@ inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vect
     d.f_min = std::min(d.f_min, f[std::size_t(v)]), d.f_max = std::max(d.f_max, f[std::size_t(v)]);
     for(int k = 0; k < 3; ++k) d.sum[k] += a.point[std::size_t(v)][k];
   }
+  for(std::size_t n = 0; n < g.nodes.size(); ++n)
+    if(g.nodes[n].vertices.empty()) {
+      g.nodes[n].f_min = before[n].f_min, g.nodes[n].f_max = before[n].f_max;
+      g.nodes[n].sum = before[n].sum;
+    }
   for(Contour_record& r : g.contours) r.node = g.owner[std::size_t(r.vertex)];
   return moved;
 }

@@ -9,6 +9,7 @@
 #define REEB_SKELETON_REFINEMENT_INTERNAL_SMOOTH_OVER_RINGS_H
 
 #include <Reeb_skeleton/Mesh_arrays.h>
+#include <Reeb_skeleton/internal/Triangle_arrays.h> // Vec3 arithmetic
 
 #include <cstddef>
 #include <vector>
