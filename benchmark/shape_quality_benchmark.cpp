@@ -40,11 +40,19 @@
 // line each ({"bench":"shape_quality_composition",...}) and a table of
 // composition x family: feature points = tips, leaves = tips, parts connected.
 // Single-threaded.
+//
+// `--merge-sweep off,0,0.05,...`: instead, the main method with its defaults
+// but `merge_parts(false)` (off) or `minimum_part_area(x)`, on every instance;
+// one JSON line each ({"bench":"shape_quality_merge",...}: parts against the
+// model's part labels, area-weighted Rand-index error and Hamming distance,
+// cycles = genus, parts connected, constrictions) and a table per setting.
+// What the defaults of the merge were chosen on (the tuning split).
 
 #include "benchmark_support.h"
 
 #include "../tools/composition.h"
 #include "articulated_shapes.h"
+#include "segmentation_metrics.h"
 #include "shape_scores.h"
 
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
@@ -365,6 +373,69 @@ void print_composition_table(const std::vector<Composition_row>& rows, const std
   std::fflush(stdout);
 }
 
+// ---------------------------------------------------------------------------
+// The merge of parts (--merge-sweep)
+// ---------------------------------------------------------------------------
+
+struct Merge_row
+{
+  std::string setting, family, variant;
+  std::size_t parts = 0, truth_parts = 0, tp = 0, fp = 0, necks = 0;
+  double rand_error = 0., hamming = 0.;
+  bool genus_ok = false, connected = false;
+};
+
+Merge_row measure_merge(const T::Shape_instance& s, const std::string& setting)
+{
+  namespace P = RS::parameters;
+  const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+  const auto r = setting == "off" ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
+                                  : RS::enhanced_topological_skeleton(m, P::minimum_part_area(std::stod(setting)));
+  Merge_row row;
+  row.setting = setting, row.family = s.truth.family, row.variant = s.variant;
+  row.parts = num_vertices(r.skeleton), row.truth_parts = s.truth.number_of_parts;
+  row.rand_error = RS::rand_index_error(m, r.face_node, s.face_part);
+  row.hamming = RS::hamming_distance(m, r.face_node, s.face_part).distance;
+  row.genus_ok = long(RS::number_of_independent_cycles(r.skeleton)) == s.truth.genus;
+  row.connected = T::part_connectivity(s.soup, r.face_node).all_connected();
+  std::vector<K::Point_3> detections;
+  for(const auto& c : r.constrictions) detections.push_back(c.centroid);
+  const T::Neck_score necks = T::score_necks(s, detections);
+  row.tp = necks.true_positives, row.fp = necks.false_positives, row.necks = necks.necks;
+  std::printf("{\"bench\":\"shape_quality_merge\",\"setting\":\"%s\",\"family\":\"%s\",\"seed\":%u,"
+              "\"variant\":\"%s\",\"parts\":%zu,\"truth_parts\":%zu,\"rand_index_error\":%.4f,"
+              "\"hamming\":%.4f,\"cycles_equal_genus\":%s,\"parts_connected\":%s,\"constriction_tp\":%zu,"
+              "\"constriction_fp\":%zu,\"necks\":%zu}\n",
+              setting.c_str(), row.family.c_str(), s.truth.seed, row.variant.c_str(), row.parts, row.truth_parts,
+              row.rand_error, row.hamming, row.genus_ok ? "true" : "false", row.connected ? "true" : "false", row.tp,
+              row.fp, row.necks);
+  std::fflush(stdout);
+  return row;
+}
+
+void print_merge_table(const std::vector<Merge_row>& rows, const std::vector<std::string>& settings)
+{
+  std::printf("\nMerge of parts (main method, defaults but the merge setting): means over the meshes; parts / truth "
+              "as median (range)\n\n| setting | meshes | RI error | Hamming | parts / truth | parts = truth | "
+              "cycles = genus | parts connected | constriction tp/fp (necks) |\n|---|---|---|---|---|---|---|---|---|\n");
+  for(const std::string& set : settings) {
+    std::size_t n = 0, exact = 0, genus = 0, connected = 0, tp = 0, fp = 0, necks = 0;
+    double ri = 0., hd = 0.;
+    std::vector<double> ratios;
+    for(const Merge_row& r : rows) {
+      if(r.setting != set) continue;
+      ++n, ri += r.rand_error, hd += r.hamming, exact += r.parts == r.truth_parts;
+      genus += r.genus_ok, connected += r.connected, tp += r.tp, fp += r.fp, necks += r.necks;
+      if(r.truth_parts > 0) ratios.push_back(double(r.parts) / double(r.truth_parts));
+    }
+    if(n == 0) continue;
+    std::printf("| %s | %zu | %.4f | %.4f | %s | %s | %s | %s | %zu/%zu (%zu) |\n", set.c_str(), n, ri / double(n),
+                hd / double(n), range_of(ratios).c_str(), pct(exact, n).c_str(), pct(genus, n).c_str(),
+                pct(connected, n).c_str(), tp, fp, necks);
+  }
+  std::fflush(stdout);
+}
+
 void dump(const T::Shape_instance& s, const std::string& dir)
 {
   T::write_instance(s, dir + "/" + s.truth.family + "_" + std::to_string(s.truth.seed) + "_" + s.variant);
@@ -378,6 +449,8 @@ int main(int argc, char** argv)
   std::size_t seeds = 4, exact_max = 12000;
   double faces = 16000.;
   bool compositions = false, generate_only = false;
+  std::vector<std::string> merge_settings; // --merge-sweep
+  std::vector<Merge_row> merge_rows;
   std::vector<std::string> families = T::articulated::family_names(), variants;
   for(const T::Shape_variant v : T::all_shape_variants()) variants.push_back(T::to_string(v));
   for(int i = 1; i < argc; ++i) {
@@ -395,6 +468,7 @@ int main(int argc, char** argv)
     else if(a == "--variants") variants = split_list(value());
     else if(a == "--faces") faces = std::stod(value());
     else if(a == "--compositions") compositions = true;
+    else if(a == "--merge-sweep") merge_settings = split_list(value());
     else if(a == "--rules") rules = value();
     else if(a == "--exact-max-vertices") exact_max = std::stoul(value());
     else if(a == "--dump") dump_dir = value();
@@ -465,6 +539,10 @@ int main(int argc, char** argv)
           run_compositions(s, exact_max, composition_rows);
           continue;
         }
+        if(!merge_settings.empty()) {
+          for(const std::string& set : merge_settings) merge_rows.push_back(measure_merge(s, set));
+          continue;
+        }
         for(const char* set : {"defaults", "literal"}) {
           if(rules != "both" && rules != set) continue;
           rows.push_back(measure(s, std::string(set) == "literal"));
@@ -476,6 +554,7 @@ int main(int argc, char** argv)
       }
     }
   if(compositions) print_composition_table(composition_rows, families);
+  else if(!merge_settings.empty()) print_merge_table(merge_rows, merge_settings);
   else
     for(const char* set : {"defaults", "literal"}) print_tables(rows, set);
 }

@@ -15,6 +15,7 @@
 #include <Reeb_skeleton/Indexed_mesh.h>
 #include <Reeb_skeleton/Mapping/Mapping.h>
 #include <Reeb_skeleton/Segmentation/connected_parts.h>
+#include <Reeb_skeleton/Segmentation/merge_parts.h>
 #include <Reeb_skeleton/Skeleton_result.h>
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/Sweep/dual_reeb_graph.h>
@@ -96,6 +97,26 @@ void write_outputs(const Indexed_mesh<TriangleMesh>& mesh, const Result& r, cons
     for(auto v : r.feature_points) *out++ = v;
 }
 
+/// `merge_parts()` on the region graph of `r`, with `minimum_part_area` from
+/// `np`; the constrictions follow (one whose two sides were merged no longer
+/// separates parts and is dropped).
+template <class Result, class NamedParameters>
+void merge_result_parts(const Mesh_arrays& a, Region_graph& g, Result& r, const NamedParameters& np)
+{
+  Merge_parts_options options;
+  options.minimum_part_area = parameters::choose_parameter(parameters::get_parameter(np, internal_np::minimum_part_area),
+                                                          options.minimum_part_area);
+  std::vector<std::pair<Index, Index> > cuts;
+  for(const auto& c : r.constrictions) cuts.emplace_back(Index(c.node_before), Index(c.node_after));
+  const std::vector<Index> to = Reeb_skeleton::merge_parts(a, g, cuts, options);
+  std::size_t kept = 0;
+  for(auto& c : r.constrictions) {
+    c.node_before = std::size_t(to[c.node_before]), c.node_after = std::size_t(to[c.node_after]);
+    if(c.node_before != c.node_after) r.constrictions[kept++] = std::move(c);
+  }
+  r.constrictions.resize(kept);
+}
+
 /// The chain on an indexed mesh whose input was checked.
 template <class TriangleMesh, class FeaturePolicy, class MappingPolicy, class GraphBuilder, class Refinement,
           class Distance, class NamedParameters>
@@ -144,6 +165,12 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   // Every part one edge-connected set of vertices and of faces (doc/shape_quality.md).
   const bool connected = parameters::choose_parameter(parameters::get_parameter(np, internal_np::connected_parts), true);
   if(connected) connect_region_vertices(mesh.arrays(), m.function, g);
+  // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).
+  const bool merge = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), true);
+  if(merge) merge_result_parts(mesh.arrays(), g, r, np);
+  else if(has_parameter<NamedParameters, internal_np::minimum_part_area_t>())
+    throw Bad_input(Input_problem::invalid_parameter,
+                    "minimum_part_area is used by the merge of parts only, which is off (merge_parts(false))");
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
   assign_face_nodes(mesh, g, r);
@@ -186,6 +213,12 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///   \cgalParamNBegin{connected_parts} \cgalParamDescription{`true`: every node owns one edge-connected set of
 ///     vertices and one of faces (stray pieces go to the neighbouring part they share most edges with);
 ///     `false`: the sweep's regions as they are} \cgalParamDefault{`true`} \cgalParamNEnd
+///   \cgalParamNBegin{merge_parts} \cgalParamDescription{`true`: a part whose boundary with the neighbour it
+///     shares the longest boundary with is neither a constriction nor a topological event, or whose area is below
+///     `minimum_part_area` times that neighbour's, is merged into it (`merge_parts()`); `false`: the parts as the
+///     builder and the refinement made them} \cgalParamDefault{`true`} \cgalParamNEnd
+///   \cgalParamNBegin{minimum_part_area} \cgalParamDescription{with `merge_parts`: the area fraction, in [0, 1),
+///     below which a part is tiny against its neighbour} \cgalParamDefault{0.1} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

@@ -101,6 +101,8 @@
   X(constriction_width_samples_t, constriction_width_samples, constriction_width_samples) \
   X(constriction_curvature_smoothing_t, constriction_curvature_smoothing, constriction_curvature_smoothing) \
   X(connected_parts_t, connected_parts, connected_parts)                          \
+  X(merge_parts_t, merge_parts, merge_parts)                                      \
+  X(minimum_part_area_t, minimum_part_area, minimum_part_area)                    \
   X(tailor_sampling_t, tailor_sampling, tailor_sampling)                          \
   X(feature_region_rule_t, feature_region_rule, feature_region_rule)
 
