@@ -9,7 +9,8 @@
 // Usage: segmentation_benchmark [SHARED_DIR [MODEL_ID...]]
 // SHARED_DIR defaults to the CMake cache variable REEB_SKELETON_SHARED_DIR.
 // Output: one JSON line per model and method, then a summary table.  Our
-// method runs twice: with the package's defaults ("tierny") and with the
+// method runs three times: with the package's defaults ("tierny"), without
+// the merge of parts ("unmerged", merge_parts(false)) and with the
 // paper's literal rules ("literal": 1-ring extrema, every strong concavity
 // minimum, the sweep's regions as they are).  Part counts are also given
 // against the median count of the humans' segmentations of the model.
@@ -322,16 +323,20 @@ int main(int argc, char** argv)
 
     // (a) our method: the part map of the enhanced topological skeleton,
     // with the package's defaults, then with the paper's literal rules.
-    for(const bool literal : {false, true}) {
-      const char* method = literal ? "literal" : "tierny";
+    // "unmerged": the defaults without the merge of parts (merge_parts(false)).
+    for(const char* method : {"tierny", "unmerged", "literal"}) {
+      const bool literal = std::string(method) == "literal";
       try {
         namespace P = RS::parameters;
         const Stopwatch watch;
         const auto r = literal ? RS::enhanced_topological_skeleton(
                                    m, P::extrema_rule(RS::Extrema_rule::literal)
                                         .constriction_rule(RS::Constriction_rule::concavity)
-                                        .connected_parts(false))
-                               : RS::enhanced_topological_skeleton(m);
+                                        .connected_parts(false)
+                                        .merge_parts(false))
+                               : std::string(method) == "unmerged"
+                                   ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
+                                   : RS::enhanced_topological_skeleton(m);
         const std::pair<double, double> t = watch.seconds();
         Score s = score(m, r.face_node, humans);
         s.model = model, s.category = category, s.method = method, s.seconds = t.first, s.cpu_seconds = t.second;
@@ -400,14 +405,15 @@ int main(int argc, char** argv)
     print_row(s.model, s.category, s.method, std::to_string(s.segments),
               s.human_median_segments > 0. ? double(s.segments) / s.human_median_segments : std::nan(""), s.cd, s.hd,
               s.ri, s.gce, s.lce, s.seconds, s.cpu_seconds);
-  const std::array<const char*, 4> methods = {"tierny", "literal", "sdf", "human"};
+  const std::array<const char*, 5> methods = {"tierny", "unmerged", "literal", "sdf", "human"};
   for(const char* method : methods) print_average(scores, "all", method, false);
   for(const char* method : methods) print_average(scores, "artic.", method, true);
   std::cout << "\n/humans: part count over the median part count of the model's human segmentations (in the "
                "averages: the median of that ratio over the models)\n";
-  std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map (the package's defaults), literal = the "
+  std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map (the package's defaults), unmerged = "
+               "the same with merge_parts(false), literal = the "
                "same with the paper's rules (extrema_rule literal, constriction_rule concavity, connected_parts "
-               "false), sdf = "
+               "false, merge_parts false), sdf = "
                "CGAL::segmentation_via_sdf_values() with default parameters, human = each human "
                "segmentation against the other humans of the model (leave one out; seconds not measured)\n";
   std::cout << "articulated categories: human, hand, fourleg, octopus, ant, teddy, armadillo, plier\n";

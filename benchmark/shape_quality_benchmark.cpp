@@ -41,8 +41,10 @@
 // composition x family: feature points = tips, leaves = tips, parts connected.
 // Single-threaded.
 //
-// `--merge-sweep off,0,0.05,...`: instead, the main method with its defaults
-// but `merge_parts(false)` (off) or `minimum_part_area(x)`, on every instance;
+// `--merge-sweep off,events/0.1,branches/0.1/2,...`: instead, the main method
+// with its defaults but `merge_parts(false)` (off), `merge_rule(events)` with
+// `minimum_part_area(AREA)`, or `merge_rule(branches)` with AREA and
+// `merge_continuation_ratio(RATIO)`, on every instance;
 // one JSON line each ({"bench":"shape_quality_merge",...}: parts against the
 // model's part labels, area-weighted Rand-index error and Hamming distance,
 // cycles = genus, parts connected, constrictions) and a table per setting.
@@ -132,7 +134,8 @@ Row measure(const T::Shape_instance& s, bool literal)
   Clock::time_point t = Clock::now();
   const auto r = literal ? RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
                                                                   .constriction_rule(RS::Constriction_rule::concavity)
-                                                                  .connected_parts(false))
+                                                                  .connected_parts(false)
+                                                                  .merge_parts(false))
                          : RS::enhanced_topological_skeleton(m);
   row.seconds_tierny = seconds_since(t);
   row.tips = T::score_tips(s, feature_positions(m, r));
@@ -145,7 +148,7 @@ Row measure(const T::Shape_instance& s, bool literal)
 
   t = Clock::now();
   const auto a = literal ? RS::affine_invariant_skeleton(
-                             m, P::feature_region_rule(RS::Feature_region_rule::components).connected_parts(false))
+                             m, P::feature_region_rule(RS::Feature_region_rule::components).connected_parts(false).merge_parts(false))
                          : RS::affine_invariant_skeleton(m);
   row.seconds_mortara = seconds_since(t);
   row.ring_regions = a.feature_points.size();
@@ -389,8 +392,20 @@ Merge_row measure_merge(const T::Shape_instance& s, const std::string& setting)
 {
   namespace P = RS::parameters;
   const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+  // "off", or "events/AREA" or "branches/AREA/RATIO".
+  const std::vector<std::string> f = [&] {
+    std::vector<std::string> out;
+    std::stringstream in(setting);
+    for(std::string x; std::getline(in, x, '/');) out.push_back(x);
+    return out;
+  }();
   const auto r = setting == "off" ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
-                                  : RS::enhanced_topological_skeleton(m, P::minimum_part_area(std::stod(setting)));
+                 : f[0] == "events"
+                   ? RS::enhanced_topological_skeleton(
+                       m, P::merge_rule(RS::Merge_rule::events).minimum_part_area(std::stod(f.at(1))))
+                   : RS::enhanced_topological_skeleton(m, P::merge_rule(RS::Merge_rule::branches)
+                                                            .minimum_part_area(std::stod(f.at(1)))
+                                                            .merge_continuation_ratio(std::stod(f.at(2))));
   Merge_row row;
   row.setting = setting, row.family = s.truth.family, row.variant = s.variant;
   row.parts = num_vertices(r.skeleton), row.truth_parts = s.truth.number_of_parts;

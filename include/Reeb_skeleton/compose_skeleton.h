@@ -106,6 +106,9 @@ void merge_result_parts(const Mesh_arrays& a, Region_graph& g, Result& r, const 
   Merge_parts_options options;
   options.minimum_part_area = parameters::choose_parameter(parameters::get_parameter(np, internal_np::minimum_part_area),
                                                           options.minimum_part_area);
+  options.rule = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_rule), options.rule);
+  options.continuation_ratio = parameters::choose_parameter(
+    parameters::get_parameter(np, internal_np::merge_continuation_ratio), options.continuation_ratio);
   std::vector<std::pair<Index, Index> > cuts;
   for(const auto& c : r.constrictions) cuts.emplace_back(Index(c.node_before), Index(c.node_after));
   const std::vector<Index> to = Reeb_skeleton::merge_parts(a, g, cuts, options);
@@ -168,9 +171,12 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).
   const bool merge = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), true);
   if(merge) merge_result_parts(mesh.arrays(), g, r, np);
-  else if(has_parameter<NamedParameters, internal_np::minimum_part_area_t>())
-    throw Bad_input(Input_problem::invalid_parameter,
-                    "minimum_part_area is used by the merge of parts only, which is off (merge_parts(false))");
+  else if(has_parameter<NamedParameters, internal_np::minimum_part_area_t>() ||
+          has_parameter<NamedParameters, internal_np::merge_rule_t>() ||
+          has_parameter<NamedParameters, internal_np::merge_continuation_ratio_t>())
+    throw Bad_input(Input_problem::invalid_parameter, "minimum_part_area, merge_rule and merge_continuation_ratio "
+                                                      "are used by the merge of parts only, which is off "
+                                                      "(merge_parts(false))");
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
   assign_face_nodes(mesh, g, r);
@@ -218,7 +224,12 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///     `minimum_part_area` times that neighbour's, is merged into it (`merge_parts()`); `false`: the parts as the
 ///     builder and the refinement made them} \cgalParamDefault{`true`} \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_part_area} \cgalParamDescription{with `merge_parts`: the area fraction, in [0, 1),
-///     below which a part is tiny against its neighbour} \cgalParamDefault{0.1} \cgalParamNEnd
+///     below which a part is tiny against its neighbour} \cgalParamDefault{0} \cgalParamNEnd
+///   \cgalParamNBegin{merge_rule} \cgalParamDescription{with `merge_parts`: a `Merge_rule`, which events of the
+///     sweep bound parts} \cgalParamDefault{`Merge_rule::branches`} \cgalParamNEnd
+///   \cgalParamNBegin{merge_continuation_ratio} \cgalParamDescription{with `Merge_rule::branches`: how much
+///     longer (>= 1) the continuing branch's boundary is than every other branch's} \cgalParamDefault{1.5}
+///     \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

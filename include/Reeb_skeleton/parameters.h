@@ -103,6 +103,8 @@
   X(connected_parts_t, connected_parts, connected_parts)                          \
   X(merge_parts_t, merge_parts, merge_parts)                                      \
   X(minimum_part_area_t, minimum_part_area, minimum_part_area)                    \
+  X(merge_rule_t, merge_rule, merge_rule)                                         \
+  X(merge_continuation_ratio_t, merge_continuation_ratio, merge_continuation_ratio) \
   X(tailor_sampling_t, tailor_sampling, tailor_sampling)                          \
   X(feature_region_rule_t, feature_region_rule, feature_region_rule)
 

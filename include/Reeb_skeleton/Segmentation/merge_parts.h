@@ -40,14 +40,31 @@
 namespace Reeb_skeleton {
 
 /// \ingroup PkgReebSkeletonSegmentation
+/// Which boundaries of the sweep `merge_parts()` keeps as part boundaries.
+enum class Merge_rule {
+  /// Every topological event (split or merge of contours) bounds parts: the
+  /// rule of the issue as written.
+  events,
+  /// At a split (merge) of contours the branch whose boundary with the node
+  /// before (after) it is at least `continuation_ratio` times as long as any
+  /// other branch's continues that node: the body goes on where a limb leaves
+  /// it (the branch decomposition of a contour tree, by contour length).
+  branches
+};
+
+/// \ingroup PkgReebSkeletonSegmentation
 /// What `merge_parts()` merges.
 struct Merge_parts_options
 {
+  Merge_rule rule = Merge_rule::branches;
+  /// With `Merge_rule::branches`: how much longer (>= 1) the boundary of the
+  /// continuing branch is than that of every other branch of the event.
+  double continuation_ratio = 1.5;
   /// A part whose area is below this fraction of the area of the neighbour it
   /// shares the longest boundary with is merged into it, whatever its
   /// boundary; in [0, 1), 0 merges only across boundaries that are neither a
   /// constriction nor a topological event.
-  double minimum_part_area = 0.1;
+  double minimum_part_area = 0.;
 };
 
 namespace internal {
@@ -97,8 +114,11 @@ inline Node_kind merged_kind(const std::vector<Node_kind>& kinds, std::size_t de
 /// vertices; among the neighbours joined to `p` by exactly one arc) when
 /// - the arc `p`–`q` is neither one of `cuts` (the (before, after) node pairs
 ///   of the refinement's constrictions) nor a topological event of the sweep
-///   (an end of degree >= 3, or the earlier end has several later arcs or the
-///   later end several earlier arcs: the number of contours changes there),
+///   (the earlier end has several later arcs or the later end several earlier
+///   arcs: the number of contours changes there; with `Merge_rule::events`
+///   also an arc with an end of degree >= 3), where with
+///   `Merge_rule::branches` an event arc to the branch that continues the
+///   node (see `Merge_rule`) is no event,
 /// - or `p`'s area is below `options.minimum_part_area` times `q`'s.
 /// The smallest qualifying part (by area; ties: lowest node) is merged first,
 /// then areas and boundaries are updated and the test is repeated until no
@@ -126,6 +146,10 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
   if(!(fraction >= 0. && fraction < 1.))
     throw Bad_input(Input_problem::invalid_parameter,
                     "minimum_part_area must lie in [0, 1), not " + std::to_string(fraction));
+  if(!(options.continuation_ratio >= 1.) || !std::isfinite(options.continuation_ratio))
+    throw Bad_input(Input_problem::invalid_parameter,
+                    "merge_continuation_ratio must be a finite number >= 1, not " +
+                      std::to_string(options.continuation_ratio));
   const index n = index(g.nodes.size());
   if(g.owner.size() != std::size_t(a.number_of_real_vertices))
     throw Bad_input(Input_problem::invalid_parameter, "merge_parts: the region graph owns " +
@@ -148,14 +172,8 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
     bool kept = false;  // some arc between them is a cut or an event
   };
   std::map<Key, Link> links;
-  for(const auto& e : g.arcs) {
-    if(e.first == e.second) continue;
-    const std::size_t s = std::size_t(e.first), t = std::size_t(e.second);
-    const bool event = earlier[s] + later[s] >= 3 || earlier[t] + later[t] >= 3 || later[s] >= 2 || earlier[t] >= 2;
-    Link& l = links[key(e.first, e.second)];
-    ++l.arcs;
-    l.kept = l.kept || event || cut.count(key(e.first, e.second)) > 0;
-  }
+  for(const auto& e : g.arcs)
+    if(e.first != e.second) ++links[key(e.first, e.second)].arcs;
 
   // Areas and shared boundary lengths, summed in sweep order.
   std::vector<index> order(g.order.begin(), g.order.end());
@@ -174,6 +192,38 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
       const auto it = links.find(key(p, g.owner[std::size_t(u)]));
       if(it != links.end()) it->second.length += 0.5 * a.length[std::size_t(*h >> 1)];
     }
+  }
+
+  // Which arcs bound parts: the cuts, and the events (all, or the branches
+  // that do not continue the node across the event).
+  auto length_of = [&](index x, index y) { return links.find(key(x, y))->second.length; };
+  std::vector<double> widest_later(std::size_t(n), 0.), second_later(std::size_t(n), 0.);
+  std::vector<double> widest_earlier(std::size_t(n), 0.), second_earlier(std::size_t(n), 0.);
+  auto note = [](double l, double& widest, double& second) {
+    if(l > widest) second = widest, widest = l;
+    else second = std::max(second, l);
+  };
+  for(const auto& e : g.arcs)
+    if(e.first != e.second) {
+      const double l = length_of(e.first, e.second);
+      note(l, widest_later[std::size_t(e.first)], second_later[std::size_t(e.first)]);
+      note(l, widest_earlier[std::size_t(e.second)], second_earlier[std::size_t(e.second)]);
+    }
+  for(const auto& e : g.arcs) {
+    if(e.first == e.second) continue;
+    const std::size_t s = std::size_t(e.first), t = std::size_t(e.second);
+    const bool split = later[s] >= 2, merge = earlier[t] >= 2;
+    bool event = split || merge;
+    if(options.rule == Merge_rule::events) {
+      event = event || earlier[s] + later[s] >= 3 || earlier[t] + later[t] >= 3;
+    } else if(event) {
+      const double l = length_of(e.first, e.second), r = options.continuation_ratio;
+      const bool continues_split = !split || (l == widest_later[s] && l >= r * second_later[s]);
+      const bool continues_merge = !merge || (l == widest_earlier[t] && l >= r * second_earlier[t]);
+      event = !(l > 0. && continues_split && continues_merge);
+    }
+    Link& l = links[key(e.first, e.second)];
+    l.kept = l.kept || event || cut.count(key(e.first, e.second)) > 0;
   }
 
   // Merge the smallest qualifying part, update, repeat.
