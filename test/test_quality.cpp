@@ -298,3 +298,136 @@ TEST_CASE("Scale: the new rules and the paper's give the same answers at any sca
     }
   }
 }
+
+namespace {
+
+/// Whether two face labellings are the same partition (labels may differ).
+template <class A, class B>
+bool same_partition(const std::vector<A>& a, const std::vector<B>& b)
+{
+  if(a.size() != b.size()) return false;
+  std::map<A, B> ab;
+  std::map<B, A> ba;
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    if(ab.emplace(a[i], b[i]).first->second != b[i]) return false;
+    if(ba.emplace(b[i], a[i]).first->second != a[i]) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+TEST_CASE("Merge of parts: a star's body is one part, not one per split of its contour", "[quality][merge]")
+{
+  // A star has k arms, a body and one more part per neck.  The sweep splits
+  // the body's contour once per arm, so without the merge the body comes in
+  // several nodes; at each split the body's side has the clearly longer
+  // boundary and continues the node (Merge_rule::branches).  Where the body's
+  // last piece runs on into an arm (a terminal branch) it stays apart: the
+  // count is exact on some stars only.
+  std::size_t excess_merged = 0, excess_unmerged = 0;
+  for(std::size_t k = 3; k <= 8; ++k) {
+    const T::Meshed_model& mm = model("star", 9000u + std::uint32_t(k), k);
+    const T::Shape_instance s = T::make_clean_instance(mm);
+    const std::size_t parts = s.truth.number_of_parts;
+    REQUIRE(parts == k + 1 + s.truth.necks.size());
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    INFO(k << " arms, " << s.truth.necks.size() << " necks");
+    const auto merged = RS::enhanced_topological_skeleton(m);
+    const auto unmerged = RS::enhanced_topological_skeleton(m, RS::parameters::merge_parts(false));
+    const std::size_t nm = num_vertices(merged.skeleton), nu = num_vertices(unmerged.skeleton);
+    // Never fewer parts than the model has, never more than without the merge.
+    CHECK(nm >= parts);
+    CHECK(nm <= nu);
+    excess_merged += nm - std::min(nm, parts), excess_unmerged += nu - std::min(nu, parts);
+    // Each merge removes one node and at most one face label (a node without
+    // faces, a one-vertex saddle, has none).
+    const std::size_t lm = T::part_connectivity(s.soup, merged.face_node).labels;
+    const std::size_t lu = T::part_connectivity(s.soup, unmerged.face_node).labels;
+    CHECK(lm <= nm);
+    CHECK(lu >= lm);
+    CHECK(lu - lm <= nu - nm);
+    // Every arm stays a leaf of its own.
+    CHECK(RS::leaves(merged.skeleton).size() == RS::leaves(unmerged.skeleton).size());
+    // The issue's rule as written merges nothing here: every arc of the dual
+    // Reeb graph is a split or merge of contours, every arc of the refinement a cut.
+    const auto events = RS::enhanced_topological_skeleton(m, RS::parameters::merge_rule(RS::Merge_rule::events));
+    CHECK(num_vertices(events.skeleton) == nu);
+    if(k == 4) { // the body in 3 nodes without the merge, 1 with it
+      CHECK(nu > parts);
+      CHECK(nm == parts);
+    }
+  }
+  // Measured: 21 extra parts over the six stars without the merge, 11 with it.
+  CHECK(2 * excess_merged <= excess_unmerged + 2);
+}
+
+TEST_CASE("Merge of parts: cycles = genus and connected parts on random shapes", "[quality][merge][parts]")
+{
+  std::size_t merged_nodes = 0, unmerged_nodes = 0;
+  for(const char* family : {"torus", "cup", "humanoid", "octopus", "quadruped"})
+    for(T::Shape_variant v : {T::Shape_variant::clean, T::Shape_variant::noise_0_5}) {
+      const T::Shape_instance& s = instance(family, 9002u, v);
+      const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+      INFO(family << " " << s.variant);
+      for(const double area : {0., 0.2}) {
+        const auto r = RS::enhanced_topological_skeleton(m, RS::parameters::minimum_part_area(area));
+        CHECK(long(RS::number_of_independent_cycles(r.skeleton)) == s.truth.genus);
+        const T::Part_connectivity faces = T::part_connectivity(s.soup, r.face_node);
+        CHECK(faces.split_labels == 0);
+        CHECK(faces.labels == num_vertices(r.skeleton));
+        CHECK(T::vertex_part_connectivity(s.soup, r.vertex_node).split_labels == 0);
+        // Every constriction still separates two adjacent parts.
+        for(const auto& c : r.constrictions) CHECK(edge(c.node_before, c.node_after, r.skeleton).second);
+        if(area == 0.) merged_nodes += num_vertices(r.skeleton);
+      }
+      const auto a = RS::affine_invariant_skeleton(m);
+      CHECK(long(RS::number_of_independent_cycles(a.skeleton)) ==
+            long(RS::number_of_independent_cycles(
+              RS::affine_invariant_skeleton(m, RS::parameters::merge_parts(false)).skeleton)));
+      CHECK(T::part_connectivity(s.soup, a.face_node).split_labels == 0);
+      unmerged_nodes += num_vertices(RS::enhanced_topological_skeleton(m, RS::parameters::merge_parts(false)).skeleton);
+    }
+  CHECK(merged_nodes < unmerged_nodes);
+}
+
+TEST_CASE("Merge of parts: invariant under re-ordering of vertices and faces", "[quality][merge][invariance]")
+{
+  // On the sweep's regions (connected_parts(false)), which do not depend on
+  // the storage order: the merge must not either.  (With the clean-up, ties
+  // between equal stray pieces are broken by face index: see the report.)
+  namespace P = RS::parameters;
+  std::size_t merged = 0;
+  for(const char* family : {"quadruped", "star", "cup"}) {
+    const T::Shape_instance& s = instance(family, 9003u, T::Shape_variant::clean);
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    const auto r = RS::enhanced_topological_skeleton(m, P::connected_parts(false));
+    const auto u = RS::enhanced_topological_skeleton(m, P::connected_parts(false).merge_parts(false));
+    merged += num_vertices(u.skeleton) - num_vertices(r.skeleton);
+    for(std::uint32_t seed : {1u, 2u}) {
+      const T::Permuted_soup p = T::permute_soup(s.soup, seed);
+      const Mesh pm = T::soup_to_mesh<Mesh>(p.soup);
+      const auto q = RS::enhanced_topological_skeleton(pm, P::connected_parts(false));
+      const auto qu = RS::enhanced_topological_skeleton(pm, P::connected_parts(false).merge_parts(false));
+      std::vector<std::size_t> back(r.face_node.size()), back_u(r.face_node.size());
+      for(std::size_t f = 0; f < back.size(); ++f)
+        back[f] = q.face_node[p.face_map[f]], back_u[f] = qu.face_node[p.face_map[f]];
+      INFO(family << " re-ordering " << seed);
+      REQUIRE(same_partition(u.face_node, back_u)); // what the merge starts from
+      CHECK(num_vertices(q.skeleton) == num_vertices(r.skeleton));
+      CHECK(same_partition(r.face_node, back));
+      CHECK(q.constrictions.size() == r.constrictions.size());
+    }
+  }
+  CHECK(merged > 0); // the merge was exercised
+}
+
+TEST_CASE("Merge of parts: bad options are named", "[quality][merge][errors]")
+{
+  const T::Shape_instance& s = instance("star", 9000u, T::Shape_variant::clean);
+  const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+  namespace P = RS::parameters;
+  CHECK_THROWS_AS(RS::enhanced_topological_skeleton(m, P::minimum_part_area(1.)), RS::Bad_input);
+  CHECK_THROWS_AS(RS::enhanced_topological_skeleton(m, P::merge_continuation_ratio(0.5)), RS::Bad_input);
+  CHECK_THROWS_AS(RS::enhanced_topological_skeleton(m, P::merge_parts(false).minimum_part_area(0.1)), RS::Bad_input);
+}

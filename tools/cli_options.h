@@ -60,6 +60,9 @@ struct Options
   std::string constriction_rule = "narrowing"; // narrowing | concavity
   std::string region_rule = "discs";           // Tailor regions: discs | components
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
+  bool merge_parts = true;                     // --merge-parts / --no-merge-parts
+  double minimum_part_area = 0.;               // --minimum-part-area
+  std::string merge_rule = "branches";         // --merge-rule branches | events
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
   int progress = -1;         // -1: automatic (large meshes, stderr a terminal), 0: never, 1: always
@@ -242,6 +245,18 @@ inline void add_options(CLI::App& app, Options& o)
                         "every part one edge-connected set of faces (default)")->group(method);
   app.add_flag_callback("--no-connected-parts", [&o] { o.connected_parts = false; },
                         "the graph builder's regions as they are (the papers')")->group(method);
+  app.add_flag_callback("--merge-parts", [&o] { o.merge_parts = true; },
+                        "merge parts whose boundary is neither a constriction nor an event, or tiny (default)")
+    ->group(method);
+  app.add_flag_callback("--no-merge-parts", [&o] { o.merge_parts = false; },
+                        "the parts as the graph builder and the refinement made them")->group(method);
+  app.add_option("--minimum-part-area", o.minimum_part_area,
+                 "with the merge: a part below this fraction of its neighbour's area is merged into it, [0, 1) (0)")
+    ->check(CLI::Range(0., 1.))->group(method);
+  app.add_option("--merge-rule", o.merge_rule,
+                 "with the merge: branches (at a split the clearly widest branch continues the node, default) | "
+                 "events (every split or merge of contours bounds parts)")
+    ->check(one_of({"branches", "events"}))->group(method);
   app.add_option("--cutoff", o.cutoff, "low-pass cutoff of the concavity curves (10)")
     ->check(integer_in(0, 1000000000))->group(method);
   app.add_flag_callback("--refine", [&o] { o.refine = 1; }, "subdivide nodes at constrictions")->group(method);
@@ -306,6 +321,11 @@ inline Options parse_options(int argc, const char* const* argv)
   if(o.was_given("--refine") && o.was_given("--no-refine")) throw Usage_error("--refine and --no-refine exclude each other");
   if(o.was_given("--connected-parts") && o.was_given("--no-connected-parts"))
     throw Usage_error("--connected-parts and --no-connected-parts exclude each other");
+  if(o.was_given("--merge-parts") && o.was_given("--no-merge-parts"))
+    throw Usage_error("--merge-parts and --no-merge-parts exclude each other");
+  if(o.was_given("--no-merge-parts") && (o.was_given("--minimum-part-area") || o.was_given("--merge-rule")))
+    throw Usage_error("--minimum-part-area and --merge-rule set the merge of parts, which --no-merge-parts turns off");
+  if(o.minimum_part_area >= 1.) throw Usage_error("--minimum-part-area must lie in [0, 1)");
   if(o.was_given("--progress") && o.was_given("--no-progress"))
     throw Usage_error("--progress and --no-progress exclude each other");
   // Several meshes are the frames of a sequence (kinematic_run.h).

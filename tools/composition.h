@@ -93,6 +93,9 @@ struct Composition
   RS::Constriction_rule constrictions = RS::Constriction_rule::narrowing; ///< refinement
   RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
   bool connected_parts = true;
+  bool merge_parts = true;                              ///< merge_parts.h
+  double minimum_part_area = 0.;
+  RS::Merge_rule merge_rule = RS::Merge_rule::branches;
 
   std::string default_features() const { return method == "mortara" ? "tailor" : "crossed"; }
   std::string default_distance() const
@@ -149,8 +152,13 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
                        .distance_policy(std::cref(dist))
                        .refinement_policy(refinement)
                        .connected_parts(r.connected_parts);
-      if(r.method == "mortara") return RS::affine_invariant_skeleton(tm, p);
-      return RS::enhanced_topological_skeleton(tm, p);
+      auto run = [&](const auto& q) {
+        if(r.method == "mortara") return RS::affine_invariant_skeleton(tm, q);
+        return RS::enhanced_topological_skeleton(tm, q);
+      };
+      // The merge's options are an error when it is off (one source per setting).
+      if(!r.merge_parts) return run(p.merge_parts(false));
+      return run(p.minimum_part_area(r.minimum_part_area).merge_rule(r.merge_rule));
     });
   });
 }

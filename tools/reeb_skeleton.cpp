@@ -125,6 +125,8 @@ Composition composition_of(const Options& o)
     o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
   c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
   c.connected_parts = o.connected_parts;
+  c.merge_parts = o.merge_parts, c.minimum_part_area = o.minimum_part_area;
+  c.merge_rule = o.merge_rule == "events" ? RS::Merge_rule::events : RS::Merge_rule::branches;
   return c.resolved();
 }
 

@@ -112,7 +112,10 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"extrema", c.extrema == RS::Extrema_rule::literal ? "literal" : "persistent"},
     {"constriction_rule", c.constrictions == RS::Constriction_rule::concavity ? "concavity" : "narrowing"},
     {"region_rule", c.regions == RS::Feature_region_rule::components ? "components" : "discs"},
-    {"connected_parts", c.connected_parts}};
+    {"connected_parts", c.connected_parts},
+    {"merge_parts", c.merge_parts},
+    {"minimum_part_area", c.minimum_part_area},
+    {"merge_rule", c.merge_rule == RS::Merge_rule::events ? "events" : "branches"}};
 
   Json features = Json::array();
   for(auto v : r.feature_points) features.push_back(input_vertex(v));

@@ -47,8 +47,10 @@ enum class Merge_rule {
   events,
   /// At a split (merge) of contours the branch whose boundary with the node
   /// before (after) it is at least `continuation_ratio` times as long as any
-  /// other branch's continues that node: the body goes on where a limb leaves
-  /// it (the branch decomposition of a contour tree, by contour length).
+  /// other branch's continues that node, unless that branch is a leaf of the
+  /// graph (a limb up to its tip, where the sweep ends or, in the ring
+  /// expansion, starts): the body goes on where a limb leaves it (a branch
+  /// decomposition of the contour tree, by contour length).
   branches
 };
 
@@ -218,8 +220,12 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
       event = event || earlier[s] + later[s] >= 3 || earlier[t] + later[t] >= 3;
     } else if(event) {
       const double l = length_of(e.first, e.second), r = options.continuation_ratio;
-      const bool continues_split = !split || (l == widest_later[s] && l >= r * second_later[s]);
-      const bool continues_merge = !merge || (l == widest_earlier[t] && l >= r * second_earlier[t]);
+      // A branch that is a leaf (a limb up to its tip: the sweep ends there,
+      // or starts there as in the ring expansion) never continues an event.
+      const bool continues_split =
+        !split || (later[t] > 0 && l == widest_later[s] && l >= r * second_later[s]);
+      const bool continues_merge =
+        !merge || (earlier[s] > 0 && l == widest_earlier[t] && l >= r * second_earlier[t]);
       event = !(l > 0. && continues_split && continues_merge);
     }
     Link& l = links[key(e.first, e.second)];
