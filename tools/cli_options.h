@@ -61,7 +61,7 @@ struct Options
   std::string region_rule = "discs";           // Tailor regions: discs | components
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
   bool merge_parts = true;                     // --merge-parts / --no-merge-parts
-  double minimum_part_area = 0.;               // --minimum-part-area
+  double minimum_part_area = 0.05;             // --minimum-part-area
   std::string merge_rule = "branches";         // --merge-rule branches | events
   std::string json, segmentation, ply, polylines, concavity;
   bool quiet = false;
@@ -251,7 +251,7 @@ inline void add_options(CLI::App& app, Options& o)
   app.add_flag_callback("--no-merge-parts", [&o] { o.merge_parts = false; },
                         "the parts as the graph builder and the refinement made them")->group(method);
   app.add_option("--minimum-part-area", o.minimum_part_area,
-                 "with the merge: a part below this fraction of its neighbour's area is merged into it, [0, 1) (0)")
+                 "with the merge: a part below this fraction of its neighbour's area is merged into it, [0, 1) (0.05)")
     ->check(CLI::Range(0., 1.))->group(method);
   app.add_option("--merge-rule", o.merge_rule,
                  "with the merge: branches (at a split the clearly widest branch continues the node, default) | "

@@ -94,7 +94,7 @@ struct Composition
   RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
   bool connected_parts = true;
   bool merge_parts = true;                              ///< merge_parts.h
-  double minimum_part_area = 0.;
+  double minimum_part_area = 0.05;
   RS::Merge_rule merge_rule = RS::Merge_rule::branches;
 
   std::string default_features() const { return method == "mortara" ? "tailor" : "crossed"; }

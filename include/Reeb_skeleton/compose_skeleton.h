@@ -224,7 +224,7 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///     `minimum_part_area` times that neighbour's, is merged into it (`merge_parts()`); `false`: the parts as the
 ///     builder and the refinement made them} \cgalParamDefault{`true`} \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_part_area} \cgalParamDescription{with `merge_parts`: the area fraction, in [0, 1),
-///     below which a part is tiny against its neighbour} \cgalParamDefault{0} \cgalParamNEnd
+///     below which a part is tiny against its neighbour} \cgalParamDefault{0.05} \cgalParamNEnd
 ///   \cgalParamNBegin{merge_rule} \cgalParamDescription{with `merge_parts`: a `Merge_rule`, which events of the
 ///     sweep bound parts} \cgalParamDefault{`Merge_rule::branches`} \cgalParamNEnd
 ///   \cgalParamNBegin{merge_continuation_ratio} \cgalParamDescription{with `Merge_rule::branches`: how much

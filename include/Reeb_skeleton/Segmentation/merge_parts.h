@@ -66,7 +66,7 @@ struct Merge_parts_options
   /// shares the longest boundary with is merged into it, whatever its
   /// boundary; in [0, 1), 0 merges only across boundaries that are neither a
   /// constriction nor a topological event.
-  double minimum_part_area = 0.;
+  double minimum_part_area = 0.05;
 };
 
 namespace internal {
