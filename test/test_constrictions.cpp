@@ -181,7 +181,9 @@ TEST_CASE("no constriction on a cylinder nor on ellipsoids", "[constrictions][kn
       const Result r = skeleton(m, f);
       INFO(s.first << " cutoff " << f);
       CHECK(r.constrictions.empty());
-      CHECK(num_vertices(r.skeleton) == r.reeb_graph_nodes);
+      // Without the merge of parts (which may merge the thin root band), the dual Reeb graph as it is.
+      const Result u = RS::enhanced_topological_skeleton(m, RS::parameters::cutoff_frequency(f).merge_parts(false));
+      CHECK(num_vertices(u.skeleton) == u.reeb_graph_nodes);
     }
   }
 }
@@ -235,8 +237,11 @@ TEST_CASE("constriction records are consistent", "[constrictions][records]")
     const Result r = skeleton(m);
     INFO(nm.first);
     REQUIRE(!r.constrictions.empty());
-    // Each constriction cuts one node in two: one more part per constriction.
-    CHECK(num_vertices(r.skeleton) == r.reeb_graph_nodes + r.constrictions.size());
+    // Each constriction cuts one node in two: one more part per constriction
+    // (before the merge of parts, which may merge parts that are no cut).
+    const Result u = RS::enhanced_topological_skeleton(m, RS::parameters::merge_parts(false));
+    CHECK(num_vertices(u.skeleton) == u.reeb_graph_nodes + u.constrictions.size());
+    CHECK(num_vertices(r.skeleton) <= num_vertices(u.skeleton));
     for(const auto& c : r.constrictions) {
       INFO("constriction at vertex " << std::size_t(c.vertex));
       CHECK(c.reeb_node < r.reeb_graph_nodes);
@@ -277,7 +282,8 @@ TEST_CASE("refine_constrictions(false) returns the dual Reeb graph", "[constrict
   for(const T::Soup& s : {jittered(T::necked_chain(5, 1., 0.4, 48)), jittered(T::finger(4, 32))}) {
     const Mesh m = mesh_of(s);
     const Result refined = skeleton(m);
-    const Result plain = RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false));
+    const Result plain =
+      RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false).merge_parts(false));
     CHECK(!refined.constrictions.empty());
     CHECK(plain.constrictions.empty());
     CHECK(num_vertices(plain.skeleton) == refined.reeb_graph_nodes);

@@ -113,9 +113,12 @@ void merge_result_parts(const Mesh_arrays& a, Region_graph& g, Result& r, const 
   for(const auto& c : r.constrictions) cuts.emplace_back(Index(c.node_before), Index(c.node_after));
   const std::vector<Index> to = Reeb_skeleton::merge_parts(a, g, cuts, options);
   std::size_t kept = 0;
-  for(auto& c : r.constrictions) {
+  for(std::size_t i = 0; i < r.constrictions.size(); ++i) {
+    auto& c = r.constrictions[i];
     c.node_before = std::size_t(to[c.node_before]), c.node_after = std::size_t(to[c.node_after]);
-    if(c.node_before != c.node_after) r.constrictions[kept++] = std::move(c);
+    if(c.node_before == c.node_after) continue;
+    if(kept != i) r.constrictions[kept] = std::move(c);
+    ++kept;
   }
   r.constrictions.resize(kept);
 }
