@@ -122,6 +122,9 @@ inline Node_kind merged_kind(const std::vector<Node_kind>& kinds, std::size_t de
 ///   `Merge_rule::branches` an event arc to the branch that continues the
 ///   node (see `Merge_rule`) is no event,
 /// - or `p`'s area is below `options.minimum_part_area` times `q`'s.
+/// No merge removes a leaf of the graph (a leaf is merged only into a node of
+/// degree 2, which then is the leaf), and a terminal or boundary node is
+/// merged only when the result is still a leaf (the ends keep their kind).
 /// The smallest qualifying part (by area; ties: lowest node) is merged first,
 /// then areas and boundaries are updated and the test is repeated until no
 /// part qualifies; whether an arc is an event or a cut is decided on the
@@ -235,13 +238,29 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
   // Merge the smallest qualifying part, update, repeat.
   std::vector<index> rep(static_cast<std::size_t>(n));
   std::iota(rep.begin(), rep.end(), index(0));
+  // Nodes holding a terminal or boundary end stay leaves (the ends of the skeleton keep their kind).
+  std::vector<char> end(std::size_t(n), 0);
+  for(index p = 0; p < n; ++p)
+    end[std::size_t(p)] = g.nodes[std::size_t(p)].kind == Node_kind::terminal ||
+                          g.nodes[std::size_t(p)].kind == Node_kind::boundary;
+  std::vector<int> loops(std::size_t(n), 0);
+  for(const auto& e : g.arcs)
+    if(e.first == e.second) ++loops[std::size_t(e.first)];
   while(true) {
+    // Degrees now; a merge never removes a leaf (a limb's tip keeps its own node).
+    std::vector<int> degree(std::size_t(n), 0);
+    for(index p = 0; p < n; ++p) degree[std::size_t(p)] = 2 * loops[std::size_t(p)];
+    for(const auto& kl : links)
+      degree[std::size_t(kl.first.first)] += kl.second.arcs, degree[std::size_t(kl.first.second)] += kl.second.arcs;
     // Each part's contractible neighbour with the longest boundary.
     std::vector<index> best(std::size_t(n), -1);
     std::vector<const Link*> best_link(std::size_t(n), nullptr);
     for(const auto& kl : links) {
       const Link& l = kl.second;
       if(l.arcs != 1 || !(l.length > 0.)) continue;
+      const int da = degree[std::size_t(kl.first.first)], db = degree[std::size_t(kl.first.second)];
+      if((da == 1 && db >= 3) || (db == 1 && da >= 3)) continue;
+      if((end[std::size_t(kl.first.first)] || end[std::size_t(kl.first.second)]) && da + db - 2 > 1) continue;
       for(int side = 0; side < 2; ++side) {
         const index p = side ? kl.first.second : kl.first.first, q = side ? kl.first.first : kl.first.second;
         const index b = best[std::size_t(p)];
@@ -260,6 +279,8 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
     if(pick == -1) break;
     const index q = best[std::size_t(pick)];
     rep[std::size_t(pick)] = q;
+    loops[std::size_t(q)] += loops[std::size_t(pick)];
+    end[std::size_t(q)] = end[std::size_t(q)] || end[std::size_t(pick)];
     area[std::size_t(q)] += area[std::size_t(pick)];
     area[std::size_t(pick)] = 0.;
     // The links of `pick` become links of `q`.
@@ -339,7 +360,8 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
   if(own_points)
     for(index p = 0; p < n; ++p)
       if(root(p) == p) points.push_back(g.node_points[std::size_t(p)]);
-  for(std::size_t t = 0; t < nodes.size(); ++t) nodes[t].kind = internal::merged_kind(kinds[t], degree[t]);
+  for(std::size_t t = 0; t < nodes.size(); ++t)
+    nodes[t].kind = kinds[t].size() == 1 ? kinds[t][0] : internal::merged_kind(kinds[t], degree[t]);
 
   g.nodes = std::move(nodes);
   g.arcs = std::move(arcs);
