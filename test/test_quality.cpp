@@ -351,7 +351,8 @@ TEST_CASE("Merge of parts: a star's body is one part, not one per split of its c
     CHECK(RS::leaves(merged.skeleton).size() == RS::leaves(unmerged.skeleton).size());
     // The issue's rule as written merges nothing here: every arc of the dual
     // Reeb graph is a split or merge of contours, every arc of the refinement a cut.
-    const auto events = RS::enhanced_topological_skeleton(m, RS::parameters::merge_rule(RS::Merge_rule::events));
+    const auto events = RS::enhanced_topological_skeleton(
+      m, RS::parameters::merge_rule(RS::Merge_rule::events).minimum_part_area(0.));
     CHECK(num_vertices(events.skeleton) == nu);
     if(k == 4) { // the body in 3 nodes without the merge, 1 with it
       CHECK(nu > parts);
