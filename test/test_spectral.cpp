@@ -289,6 +289,84 @@ TEST_CASE("Shift-invert eigensolver: agrees with the dense solver, reuses its an
   CHECK(a.number_of_analyses() == 2);
 }
 
+TEST_CASE("Shift-invert eigensolver: a converged warm start gives the cold answer; another is refused", "[spectral]")
+{
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(8, 0.3, 5)); // 642 vertices
+  RS::Eigensolver_options lanczos;
+  lanczos.dense_limit = 0;
+  const std::size_t k = 36; // l <= 5: a wide gap to lambda_37 (l = 6)
+  auto laplacian = [](const Surface_mesh& mesh) {
+    Spectrum_of s(mesh);
+    return RS::cotangent_laplacians(s.arrays, s.component, s.nc)[0];
+  };
+  auto residual_and_orthonormality = [](const RS::Cotangent_laplacian& L, const RS::Eigenpairs& e) {
+    double residual = 0.;
+    for(Eigen::Index j = 0; j < e.values.size(); ++j) {
+      const Eigen::VectorXd Mphi = L.mass.cwiseProduct(e.vectors.col(j));
+      residual = (std::max)(residual, (L.stiffness * e.vectors.col(j) - e.values[j] * Mphi).norm() / Mphi.norm());
+    }
+    const Eigen::MatrixXd gram = e.vectors.transpose() * L.mass.asDiagonal() * e.vectors;
+    const double ortho = (gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).cwiseAbs().maxCoeff();
+    return std::make_pair(residual, ortho);
+  };
+  const RS::Cotangent_laplacian L0 = laplacian(m);
+  RS::Shift_invert_eigensolver solver(lanczos);
+  const RS::Eigenpairs e0 = solver.solve(L0.stiffness, L0.mass, -0.01 / L0.area, k);
+
+  // A held pose: every coordinate moved by up to 1e-11 of the radius (an
+  // exporter's rounding).  The previous eigenpairs, Rayleigh-Ritz projected,
+  // pass the cold solve's tests and agree with a cold solve.
+  Surface_mesh held = m;
+  RT::Seeded_random rnd(8);
+  for(auto v : vertices(held)) {
+    const Point p = held.point(v);
+    held.point(v) = Point(p.x() + 1e-11 * (2. * rnd.uniform() - 1.), p.y() + 1e-11 * (2. * rnd.uniform() - 1.),
+                          p.z() + 1e-11 * (2. * rnd.uniform() - 1.));
+  }
+  const RS::Cotangent_laplacian L1 = laplacian(held);
+  REQUIRE(L1.stiffness.nonZeros() == L0.stiffness.nonZeros());
+  RS::Eigenpairs warm;
+  REQUIRE(solver.solve_warm(L1.stiffness, L1.mass, e0, warm));
+  CHECK(warm.warm);
+  CHECK(warm.solves == 0);
+  RS::Shift_invert_eigensolver fresh(lanczos);
+  const RS::Eigenpairs cold = fresh.solve(L1.stiffness, L1.mass, -0.01 / L1.area, k);
+  REQUIRE(warm.values.size() == Eigen::Index(k));
+  for(Eigen::Index i = 1; i < Eigen::Index(k); ++i) CHECK(warm.values[i] == Approx(cold.values[i]).epsilon(1e-6));
+  CHECK(std::abs(warm.values[0]) <= 1e-8 * warm.values[k - 1]);
+  const auto rw = residual_and_orthonormality(L1, warm);
+  CHECK(rw.first <= 1e-6);
+  CHECK(rw.second <= 1e-8);
+  // The same spectral subspace as the cold solve's: each warm vector lies in
+  // the span of the cold vectors of (nearly) the same eigenvalue.
+  const Eigen::MatrixXd overlap = cold.vectors.transpose() * L1.mass.asDiagonal() * warm.vectors;
+  for(Eigen::Index i = 0; i < Eigen::Index(k); ++i) CHECK(overlap.col(i).norm() == Approx(1.).epsilon(1e-6));
+  // Deterministic, and each vector keeps its start vector's sign.
+  RS::Eigenpairs again;
+  REQUIRE(solver.solve_warm(L1.stiffness, L1.mass, e0, again));
+  CHECK(again.values == warm.values);
+  CHECK(again.vectors == warm.vectors);
+  for(Eigen::Index i = 0; i < Eigen::Index(k); ++i)
+    CHECK(warm.vectors.col(i).dot(L1.mass.asDiagonal() * e0.vectors.col(i)) > 0.);
+
+  // Another pose (a shear of 5 %): the start is not converged and is
+  // refused, leaving the output alone; the cold solve is then needed.
+  Surface_mesh sheared = m;
+  RT::apply_affine(sheared, RT::shear_matrix(0.05, 0.), K::Vector_3(0, 0, 0));
+  const RS::Cotangent_laplacian L2 = laplacian(sheared);
+  RS::Eigenpairs refused;
+  CHECK_FALSE(solver.solve_warm(L2.stiffness, L2.mass, e0, refused));
+  CHECK(refused.values.size() == 0);
+  // A converged start that misses an eigenpair (lambda_21 replaced by
+  // lambda_37) has small residuals but is refused by the inertia count.
+  const RS::Eigenpairs more = fresh.solve(L1.stiffness, L1.mass, -0.01 / L1.area, k + 1);
+  RS::Eigenpairs missing = cold;
+  missing.vectors.col(20) = more.vectors.col(Eigen::Index(k));
+  CHECK_FALSE(solver.solve_warm(L1.stiffness, L1.mass, missing, refused));
+  CHECK(solver.negative_pivots(L1.stiffness, L1.mass, 0.5 * (more.values[k - 1] + more.values[k])) == k);
+  CHECK(solver.negative_pivots(L1.stiffness, L1.mass, 0.5 * more.values[1]) == 1);
+}
+
 namespace {
 
 template <class Mesh>

@@ -342,6 +342,10 @@ struct Kinematic_sequence_result
   /// factorisation pattern never grew).
   std::vector<std::pair<std::string, double> > timings;
   std::size_t symbolic_analyses = 0;
+  /// Component eigen solves over the sequence: cold (Lanczos) ones, and
+  /// those answered by the warm start (`warm_start`: the previous frame's
+  /// eigenpairs, kept or verified as converged).
+  std::size_t cold_solves = 0, warm_solves = 0;
 
   /// The label of every vertex (by vertex index) in frame `f`.
   std::vector<std::size_t> vertex_labels(std::size_t f) const
@@ -382,8 +386,10 @@ struct Kinematic_sequence_result
 /// Named parameters: those of `kinematic_reeb_graph()` that set the
 /// defaults' options (`number_of_eigenpairs`, `epsilon`,
 /// `number_of_intervals`, `refine_boundaries`, the boundary and diffusion
-/// options, `geom_traits`) and `progress` (also called with stage `frames`
-/// and the fraction of frames done).  The chain's policies and output maps,
+/// options, `geom_traits`), `warm_start` (default true: a frame starts from
+/// the previous frame's eigenpairs, `Spectrum_options::warm_start`) and
+/// `progress` (also called with stage `frames` and the fraction of frames
+/// done).  The chain's policies and output maps,
 /// which are bound to one mesh, are not accepted (compile error); nor is
 /// `vertex_point_map`: every frame uses its own points.
 ///
@@ -428,7 +434,9 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   const Interval_graph builder(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
   const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), true);
   const Concave_boundary_refinement<> refinement(internal::concave_boundary_options(np));
-  const Spectrum_options spectrum_options = internal::spectrum_options(np);
+  Spectrum_options spectrum_options = internal::spectrum_options(np);
+  // Frames of a sequence start from the previous frame's eigenpairs unless told not to.
+  spectrum_options.warm_start = choose_parameter(get_parameter(np, internal_np::warm_start), true);
   const Diffusion_options diffusion_options = internal::diffusion_options(np);
   const int rings = choose_parameter(get_parameter(np, internal_np::jet_fitting_rings), 2);
   std::vector<const TriangleMesh*> frame;
@@ -576,6 +584,8 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
     timer.done("output_and_labels");
   }
   out.symbolic_analyses = spectrum->number_of_analyses();
+  out.cold_solves = spectrum->number_of_cold_solves();
+  out.warm_solves = spectrum->number_of_warm_solves() + spectrum->number_of_reused_solves();
   return out;
 }
 

@@ -76,7 +76,8 @@
   X(refine_boundaries_t, refine_boundaries, refine_boundaries)                    \
   X(boundary_window_t, boundary_window, boundary_window)                          \
   X(boundary_levels_t, boundary_levels, boundary_levels)                          \
-  X(boundary_smoothing_t, boundary_smoothing, boundary_smoothing)
+  X(boundary_smoothing_t, boundary_smoothing, boundary_smoothing)                \
+  X(warm_start_t, warm_start, warm_start)
 
 // Feature-sensitive metric, integral invariants, feature classification and
 // editing (paper 003, SPEC section 4; doc/feature_classification.md).

@@ -31,6 +31,7 @@ Spectrum_options spectrum_options(const NamedParameters& np)
   o.number_of_eigenpairs = choose_parameter(get_parameter(np, internal_np::number_of_eigenpairs), o.number_of_eigenpairs);
   o.spectral_shift = choose_parameter(get_parameter(np, internal_np::spectral_shift), o.spectral_shift);
   o.triangulation = choose_parameter(get_parameter(np, internal_np::laplacian_triangulation), o.triangulation);
+  o.warm_start = choose_parameter(get_parameter(np, internal_np::warm_start), o.warm_start);
   return o;
 }
 

@@ -37,6 +37,15 @@ struct Spectrum_options
   /// Triangulation the cotangent weights are computed on (named parameter
   /// `laplacian_triangulation`).
   Laplacian_triangulation triangulation = Laplacian_triangulation::intrinsic_delaunay;
+  /// `update()` starts from the previous update's eigenpairs (named
+  /// parameter `warm_start`; `kinematic_reeb_graph_sequence()` turns it on):
+  /// a component whose matrices are those of the previous update keeps its
+  /// eigenpairs; otherwise the previous eigenvectors are tried as a converged
+  /// start (`Shift_invert_eigensolver::solve_warm()`, within
+  /// `solver.warm_tolerance`), and the cold solve runs when they fail.  The
+  /// answer is the cold one to that tolerance; the cost of a failed try is
+  /// one sparse product per component (about 2 % of the cold solve).
+  bool warm_start = false;
   Eigensolver_options solver;
 };
 
@@ -64,6 +73,7 @@ class Laplace_beltrami_spectrum
 {
 public:
   typedef Index index;
+  typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
   /// Computes the spectrum of `a` (components given by `component`, numbered
   /// 0 .. `number_of_components - 1`).  Throws `Bad_input` with
@@ -112,13 +122,26 @@ public:
     components_.resize(L.size());
     scale_ = a.scale;
     flips_ = L.empty() ? 0 : L.front().flips;
+    const bool warm = options_.warm_start && updates_ > 0;
+    last_stiffness_.resize(L.size());
     for(std::size_t c = 0; c < L.size(); ++c) {
-      Component_spectrum& s = components_[c];
+      Component_spectrum& s = components_[c]; // the previous update's, if any
+      const bool same = warm && same_matrices(L[c], s, last_stiffness_[c]);
       s.vertices = std::move(L[c].vertices);
       s.mass = std::move(L[c].mass);
       s.area = L[c].area;
-      const double sigma = -options_.spectral_shift / s.area;
-      s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs);
+      Eigenpairs e;
+      if(same) {
+        ++reused_; // the cold solve is deterministic: it would return these pairs again
+      } else if(warm && solvers_[c].solve_warm(L[c].stiffness, s.mass, s.eigenpairs, e)) {
+        s.eigenpairs = std::move(e);
+        ++warm_;
+      } else {
+        const double sigma = -options_.spectral_shift / s.area;
+        s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs);
+        ++cold_;
+      }
+      if(options_.warm_start) last_stiffness_[c] = std::move(L[c].stiffness);
     }
     ++updates_;
   }
@@ -135,6 +158,11 @@ public:
   const Spectrum_options& options() const { return options_; }
   /// Intrinsic Delaunay flips of the last update.
   std::size_t number_of_flips() const { return flips_; }
+  /// Component solves so far: cold (`Shift_invert_eigensolver::solve()`),
+  /// accepted warm starts, and eigenpairs kept for unchanged matrices.
+  std::size_t number_of_cold_solves() const { return cold_; }
+  std::size_t number_of_warm_solves() const { return warm_; }
+  std::size_t number_of_reused_solves() const { return reused_; }
   /// Symbolic analyses over all components and updates (one per component
   /// if the pattern never grew).
   std::size_t number_of_analyses() const
@@ -155,6 +183,23 @@ private:
                       "spectral_shift must be > 0, got " + std::to_string(options_.spectral_shift));
   }
 
+  // Whether the new matrices of a component are bit for bit those of the
+  // previous update (`last` its stiffness).
+  static bool same_matrices(const Cotangent_laplacian& L, const Component_spectrum& previous, const Sparse_matrix& last)
+  {
+    if(L.vertices != previous.vertices || L.mass.size() != previous.mass.size() || L.mass != previous.mass ||
+       L.stiffness.rows() != last.rows() || L.stiffness.nonZeros() != last.nonZeros())
+      return false;
+    const Sparse_matrix& S = L.stiffness;
+    for(Eigen::Index j = 0; j < S.outerSize(); ++j) {
+      Sparse_matrix::InnerIterator a(S, j), b(last, j);
+      for(; a && b; ++a, ++b)
+        if(a.index() != b.index() || a.value() != b.value()) return false;
+      if(a || b) return false;
+    }
+    return true;
+  }
+
   void check_connectivity(const Mesh_arrays& a) const
   {
     if(index(component_.size()) != a.number_of_vertices || number_of_vertices_ != a.number_of_real_vertices)
@@ -170,7 +215,8 @@ private:
   std::vector<Shift_invert_eigensolver> solvers_;
   std::vector<Component_spectrum> components_;
   double scale_ = 1.;
-  std::size_t flips_ = 0, updates_ = 0;
+  std::vector<Sparse_matrix> last_stiffness_; // per component, with warm_start
+  std::size_t flips_ = 0, updates_ = 0, cold_ = 0, warm_ = 0, reused_ = 0;
 };
 
 } // namespace Reeb_skeleton

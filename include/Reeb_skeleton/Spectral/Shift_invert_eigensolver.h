@@ -49,6 +49,7 @@ struct Eigenpairs
   std::size_t restarts = 0;   ///< Lanczos restarts (0 with the dense solver)
   std::size_t solves = 0;     ///< applications of (S - sigma M)^-1
   bool dense = false;         ///< solved by Eigen's dense solver (small matrices)
+  bool warm = false;          ///< accepted by `Shift_invert_eigensolver::solve_warm()`
 };
 
 /// \ingroup PkgReebSkeletonSpectral
@@ -65,6 +66,11 @@ struct Eigensolver_options
   /// `GeneralizedSelfAdjointEigenSolver`), and so are those where `k` comes
   /// close to `n`, which the Lanczos solver cannot do.
   std::size_t dense_limit = 400;
+  /// `solve_warm()` accepts the Rayleigh-Ritz pairs from the given start when
+  /// every residual `||S phi - lambda M phi|| / ||M phi||` is at most this
+  /// times the largest of the `k` eigenvalues (a scale-free bound: the
+  /// eigenvalues are then within this relative error of the exact ones).
+  double warm_tolerance = 1e-8;
 };
 
 namespace internal {
@@ -155,6 +161,91 @@ public:
     return r;
   }
 
+  /// A warm start for the next frame of a sequence: the Rayleigh-Ritz pairs
+  /// of (S, M) on the span of `start`'s eigenvectors (a previous frame's, of
+  /// the same size), accepted only when they pass the checks of a converged
+  /// solve: every residual `||S phi - lambda M phi|| / ||M phi||` at most
+  /// `warm_tolerance` times the largest eigenvalue, `Phi^T M Phi = I` to
+  /// 1e-8, and no eigenvalue missed (Sylvester's law of inertia: S - tau M,
+  /// tau just above the largest Ritz value, has exactly `k` negative pivots).
+  /// Returns false, leaving `out` alone, when they fail; then call `solve()`.
+  /// Deterministic: the same inputs give the same pairs; each vector keeps
+  /// the sign of its start vector.
+  ///
+  /// Why so little, and by hand: Spectra's Lanczos starts from one vector,
+  /// and a start vector made of the previous eigenvectors does not save a
+  /// restart (253 operator applications either way on the shared horse and
+  /// cat frames); a block iteration from the previous pose (subspace
+  /// iteration, LOBPCG) converges slowly for the eigenpairs near lambda_k,
+  /// whose gap to lambda_{k+1} is small, and needs tens of block solves
+  /// where the cold Lanczos needs 2.5 k single ones (doc/kinematic_reeb_graph.md,
+  /// "Warm start").  So only a start that is already converged is used,
+  /// for the price of one sparse product, a few n x k x k products and one
+  /// numeric factorisation.
+  bool solve_warm(const Sparse_matrix& S, const Eigen::VectorXd& mass, const Eigenpairs& start, Eigenpairs& out)
+  {
+    const Eigen::Index n = S.rows(), k = start.vectors.cols();
+    if(start.dense || k == 0 || start.vectors.rows() != n || start.values.size() != k) return false;
+    // Pre-check on the start itself (one sparse product): Rayleigh-Ritz
+    // does not lower the residuals of an unconverged start by much.
+    const Eigen::MatrixXd SP = S * start.vectors;
+    const Eigen::MatrixXd MP = mass.asDiagonal() * start.vectors;
+    const double scale = start.values.cwiseAbs().maxCoeff();
+    for(Eigen::Index i = 0; i < k; ++i) {
+      const double theta = start.vectors.col(i).dot(SP.col(i)) / start.vectors.col(i).dot(MP.col(i));
+      if(!((SP.col(i) - theta * MP.col(i)).norm() <= 2. * options_.warm_tolerance * scale * MP.col(i).norm()))
+        return false;
+    }
+    // Rayleigh-Ritz: X = Phi U^-1 is M-orthonormal (U^T U = Phi^T M Phi),
+    // H = X^T S X, its eigenvectors Q, Ritz vectors Y = X Q.
+    const Eigen::LLT<Eigen::MatrixXd> llt(start.vectors.transpose() * MP);
+    if(llt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd u_inv = llt.matrixU().solve(Eigen::MatrixXd::Identity(k, k));
+    Eigen::MatrixXd H = u_inv.transpose() * (start.vectors.transpose() * SP) * u_inv;
+    H = 0.5 * (H + H.transpose()).eval();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+    if(es.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd C = u_inv * es.eigenvectors();
+    Eigen::MatrixXd Y = start.vectors * C;
+    Eigen::MatrixXd SY = SP * C;
+    const Eigen::VectorXd& theta = es.eigenvalues();
+    const double largest = theta.cwiseAbs().maxCoeff();
+    for(Eigen::Index i = 0; i < k; ++i) {
+      if(Y.col(i).dot(MP.col(i)) < 0.) Y.col(i) = -Y.col(i), SY.col(i) = -SY.col(i);
+      const Eigen::VectorXd My = mass.cwiseProduct(Y.col(i));
+      if(!((SY.col(i) - theta[i] * My).norm() <= options_.warm_tolerance * largest * My.norm())) return false;
+    }
+    const Eigen::MatrixXd gram = Y.transpose() * mass.asDiagonal() * Y;
+    if(!((gram - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() <= 1e-8)) return false;
+    // No eigenvalue below the Ritz values was missed: Ritz values bound the
+    // eigenvalues from above (theta_i >= lambda_i), so exactly k eigenvalues
+    // below tau = theta_k (1 + 1e-6) means the k Ritz pairs are the k
+    // smallest.  An eigenvalue within 1e-6 above theta_k fails the test
+    // (falls back to the cold solve), which is rare and safe.
+    if(negative_pivots(S, mass, theta[k - 1] + 1e-6 * largest) != std::size_t(k)) return false;
+    out.values = theta;
+    out.vectors = std::move(Y);
+    out.restarts = out.solves = 0;
+    out.dense = false;
+    out.warm = true;
+    return true;
+  }
+
+  /// Number of eigenvalues of `S phi = lambda M phi` below `tau`: the
+  /// negative pivots of the LDL^T factorisation of S - tau M on the kept
+  /// ordering (Sylvester's law of inertia), or `size_t(-1)` if it cannot be
+  /// factored.  The factorisation replaces the one `solve()` made (each
+  /// `solve()` factors anew).
+  std::size_t negative_pivots(const Sparse_matrix& S, const Eigen::VectorXd& mass, double tau)
+  {
+    prepare(S);
+    scatter(S, mass, tau);
+    ldlt_->factorize(pattern_);
+    ++factorizations_;
+    if(ldlt_->info() != Eigen::Success) return std::size_t(-1);
+    return std::size_t((ldlt_->vectorD().array() < 0.).count());
+  }
+
   /// Adds the stored entries of `S` to the pattern the next factorisation
   /// is analysed on (a matrix of another size replaces it).  Giving the
   /// patterns of every frame of a sequence first makes them all factored
@@ -212,7 +303,8 @@ private:
     return true;
   }
 
-  void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  // The pattern covers S and is analysed.
+  void prepare(const Sparse_matrix& S)
   {
     if(!in_pattern(S)) add_pattern(S);
     if(!analysed_) {
@@ -220,7 +312,23 @@ private:
       analysed_ = true;
       ++analyses_;
     }
-    // Scatter S - sigma M into the analysed pattern (its other entries are 0).
+  }
+
+  void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  {
+    prepare(S);
+    scatter(S, mass, sigma);
+    ldlt_->factorize(pattern_);
+    ++factorizations_;
+    if(ldlt_->info() != Eigen::Success)
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "the shifted Laplace-Beltrami matrix of a component of " + std::to_string(S.rows()) +
+                        " vertices cannot be factored (not positive definite)");
+  }
+
+  // Scatters S - sigma M into the analysed pattern (its other entries are 0).
+  void scatter(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  {
     for(Eigen::Index j = 0; j < pattern_.outerSize(); ++j) {
       Sparse_matrix::InnerIterator s(S, j);
       for(Sparse_matrix::InnerIterator p(pattern_, j); p; ++p) {
@@ -230,12 +338,6 @@ private:
         p.valueRef() = v;
       }
     }
-    ldlt_->factorize(pattern_);
-    ++factorizations_;
-    if(ldlt_->info() != Eigen::Success)
-      throw Bad_input(Input_problem::invalid_parameter,
-                      "the shifted Laplace-Beltrami matrix of a component of " + std::to_string(S.rows()) +
-                        " vertices cannot be factored (not positive definite)");
   }
 
   Eigenpairs dense(const Sparse_matrix& S, const Eigen::VectorXd& mass, std::size_t k) const
