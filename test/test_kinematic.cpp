@@ -296,6 +296,64 @@ TEST_CASE("Kinematic sequences: identical frames, labels, connectivity checks", 
   CHECK_THROWS_AS(RS::kinematic_reeb_graph_sequence(std::vector<Mesh>()), RS::Bad_input);
 }
 
+TEST_CASE("Kinematic sequences: the warm start gives the cold answer", "[kinematic][sequence]")
+{
+  // Frames: a pose, the same pose held (coordinates moved by 1e-11 of the
+  // size, an exporter's rounding), another pose (arms bent), that pose
+  // repeated exactly, and held again.  The warm start answers the held and
+  // repeated frames; the first and the new pose are solved cold.
+  const RT::Soup soup = asymmetric_star();
+  const Mesh pose = RT::soup_to_mesh<Mesh>(soup);
+  Mesh bent = pose;
+  for(auto v : vertices(bent)) {
+    const Point p = bent.point(v);
+    bent.point(v) = Point(p.x(), p.y() + 0.12 * p.x() * p.x(), p.z() - 0.05 * p.x() * p.y());
+  }
+  RT::Seeded_random rnd(21);
+  auto held = [&](const Mesh& m) {
+    Mesh h = m;
+    for(auto v : vertices(h)) {
+      const Point p = h.point(v);
+      h.point(v) = Point(p.x() + 1e-11 * (2. * rnd.uniform() - 1.), p.y() + 1e-11 * (2. * rnd.uniform() - 1.),
+                         p.z() + 1e-11 * (2. * rnd.uniform() - 1.));
+    }
+    return h;
+  };
+  const std::vector<Mesh> frames = {pose, held(pose), bent, bent, held(bent)};
+  const RS::Kinematic_sequence_result<Mesh> warm = RS::kinematic_reeb_graph_sequence(frames);
+  const RS::Kinematic_sequence_result<Mesh> cold =
+    RS::kinematic_reeb_graph_sequence(frames, RS::parameters::warm_start(false));
+  REQUIRE(num_vertices(pose) > 400); // above the dense solver's limit: Lanczos and warm starts
+  CHECK(warm.cold_solves == 2);
+  CHECK(warm.warm_solves == 3);
+  CHECK(cold.cold_solves == 5);
+  CHECK(cold.warm_solves == 0);
+  // The same answer: mu to 1e-6 of its range, the same feature points,
+  // graphs, segmentations and labels in every frame.
+  REQUIRE(warm.frames.size() == frames.size());
+  for(std::size_t f = 0; f < frames.size(); ++f) {
+    const std::vector<double>& a = warm.frames[f].function;
+    const std::vector<double>& b = cold.frames[f].function;
+    REQUIRE(a.size() == b.size());
+    const double range = *std::max_element(b.begin(), b.end()) - *std::min_element(b.begin(), b.end());
+    double worst = 0.;
+    for(std::size_t v = 0; v < a.size(); ++v) worst = (std::max)(worst, std::abs(a[v] - b[v]));
+    CHECK(worst <= 1e-6 * range);
+    CHECK(warm.frame_feature_points[f] == cold.frame_feature_points[f]);
+    CHECK(warm.frames[f].feature_points == cold.frames[f].feature_points);
+    CHECK(num_vertices(warm.frames[f].skeleton) == num_vertices(cold.frames[f].skeleton));
+    CHECK(num_edges(warm.frames[f].skeleton) == num_edges(cold.frames[f].skeleton));
+    CHECK(warm.frames[f].vertex_node == cold.frames[f].vertex_node);
+    CHECK(warm.frame_labels[f] == cold.frame_labels[f]);
+  }
+  CHECK(warm.sequence.vertex_node == cold.sequence.vertex_node);
+  // The repeated frame keeps the eigenpairs of the one before: bit for bit.
+  CHECK(warm.frames[3].function == warm.frames[2].function);
+  // Deterministic.
+  const RS::Kinematic_sequence_result<Mesh> again = RS::kinematic_reeb_graph_sequence(frames);
+  for(std::size_t f = 0; f < frames.size(); ++f) CHECK(again.frames[f].function == warm.frames[f].function);
+}
+
 TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat and horse sequences",
           "[kinematic][sequence][shared]")
 {
