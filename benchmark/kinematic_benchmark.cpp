@@ -16,7 +16,9 @@
 // Goals (issue 11): the whole per-frame pipeline (Laplacian, eigenpairs,
 // feature points, mu, graph, refinement) within 1.5x the bare SimplicialLDLT
 // solve; our eigen solve no slower than the SparseLU default; later frames
-// of a sequence cheaper than the first (the symbolic factorisation is kept).
+// of a sequence cheaper than the first (the symbolic factorisation is kept;
+// the warm start answers a frame whose previous frame's eigenpairs are
+// still converged).
 // Paper (Intel Core i3 M350, 2.23 GHz): horse 8,431 vertices, 47 frames,
 // 26 regions, 181 s (3.85 s per frame); cat 7,207, 10, 20, 34 s.
 //
@@ -25,7 +27,9 @@
 //   {"bench":"kinematic_frame","model":...,"frame":...,"eigenpairs":...,"analyses_so_far":...}
 //   {"bench":"kinematic","model":...,"vertices":...,"frames":...,"regions":...,"time_per_frame":...,
 //    "whole_sequence":...,"whole_sequence_wall":..., "pipeline_over_bare_ldlt":..., "ours_over_sparselu":...,
-//    "later_over_first_eigenpairs":..., "paper_time_per_frame":...}
+//    "later_over_first_eigenpairs":..., "warm_frames":..., "paper_time_per_frame":...}
+//   {"bench":"kinematic_held","model":...,"frames":4,"warm_frames":...,"later_over_first_eigenpairs":...}
+//   (the first frame and three copies moved by 1e-11 of the size: the warm start's case)
 // then the table.  Every solve time is the best of two runs; single-threaded.
 // Times are the process's CPU seconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`):
 // on a machine shared with other jobs, wall-clock ratios between stages
@@ -50,6 +54,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -115,10 +120,41 @@ void solve_line(const std::string& model, const char* solver, double seconds, st
   std::fflush(stdout);
 }
 
+// The eigen solve of every frame of `frames` as kinematic_reeb_graph_sequence
+// does it (every pattern first, warm start on); `first` the first frame's
+// CPU seconds, `later` the mean of the others', `warm` the frames answered
+// by the warm start.
+void eigen_per_frame(const std::string& model, const std::vector<Mesh>& frames, double& first, double& later,
+                     std::size_t& warm)
+{
+  std::vector<std::unique_ptr<const RS::Indexed_mesh<Mesh> > > im;
+  for(const Mesh& m : frames) im.emplace_back(new RS::Indexed_mesh<Mesh>(m));
+  RS::Spectrum_options options;
+  options.warm_start = true;
+  RS::Laplace_beltrami_spectrum spectrum(im[0]->components(), im[0]->number_of_components(),
+                                         im[0]->number_of_vertices(), options);
+  for(const auto& m : im) spectrum.include_pattern(m->arrays());
+  first = later = 0.;
+  warm = 0;
+  for(std::size_t f = 0; f < frames.size(); ++f) {
+    const std::size_t warm_before = spectrum.number_of_warm_solves() + spectrum.number_of_reused_solves();
+    const double t = cpu_seconds();
+    spectrum.update(im[f]->arrays());
+    const double eigen = cpu_seconds() - t;
+    const bool was_warm = spectrum.number_of_warm_solves() + spectrum.number_of_reused_solves() > warm_before;
+    warm += was_warm ? 1 : 0;
+    std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"eigenpairs\":%.4f,"
+                "\"warm\":%s,\"analyses_so_far\":%zu}\n",
+                model.c_str(), f, eigen, was_warm ? "true" : "false", spectrum.number_of_analyses());
+    if(f == 0) first = eigen;
+    else later += eigen / double(frames.size() - 1);
+  }
+}
+
 struct Row
 {
   std::string model;
-  std::size_t vertices = 0, frames = 0, regions = 0;
+  std::size_t vertices = 0, frames = 0, regions = 0, warm = 0;
   double per_frame = 0., whole = 0., whole_wall = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., first = 0.,
          later = 0.;
   double paper = 0.;
@@ -167,23 +203,33 @@ int main(int argc, char** argv)
     }
 
     // The eigen solve of every frame as the sequence does it: every pattern
-    // first, then one numeric factorisation and one Lanczos run per frame.
+    // first, then per frame one numeric factorisation and one Lanczos run,
+    // or the warm start from the previous frame when it passes.
+    eigen_per_frame(q.model, frames, row.first, row.later, row.warm);
+
+    // A held pose: the first frame and three copies whose coordinates moved
+    // by 1e-11 of the size (an exporter's rounding), where the warm start
+    // applies.  Not a shared sequence: what the warm start is worth when it
+    // is used.
     {
-      std::vector<std::unique_ptr<const RS::Indexed_mesh<Mesh> > > im;
-      for(const Mesh& m : frames) im.emplace_back(new RS::Indexed_mesh<Mesh>(m));
-      RS::Laplace_beltrami_spectrum spectrum(im[0]->components(), im[0]->number_of_components(),
-                                             im[0]->number_of_vertices(), RS::Spectrum_options());
-      for(const auto& m : im) spectrum.include_pattern(m->arrays());
-      for(std::size_t f = 0; f < frames.size(); ++f) {
-        const double t = cpu_seconds();
-        spectrum.update(im[f]->arrays());
-        const double eigen = cpu_seconds() - t;
-        std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"eigenpairs\":%.4f,"
-                    "\"analyses_so_far\":%zu}\n",
-                    q.model.c_str(), f, eigen, spectrum.number_of_analyses());
-        if(f == 0) row.first = eigen;
-        else row.later += eigen / double(frames.size() - 1);
-      }
+      std::vector<Mesh> held(4, frames[0]);
+      double size = 0.;
+      for(auto v : vertices(frames[0])) size = (std::max)(size, std::abs(frames[0].point(v).x()));
+      unsigned z = 12345u;
+      for(std::size_t f = 1; f < held.size(); ++f)
+        for(auto v : vertices(held[f])) {
+          const K::Point_3 p = held[f].point(v);
+          auto jitter = [&] { z = z * 1664525u + 1013904223u; return 1e-11 * size * (double(z >> 8) / 16777216. - 0.5); };
+          const double dx = jitter(), dy = jitter(), dz = jitter();
+          held[f].point(v) = K::Point_3(p.x() + dx, p.y() + dy, p.z() + dz);
+        }
+      double first = 0., later = 0.;
+      std::size_t warm = 0;
+      eigen_per_frame(q.model + "_held", held, first, later, warm);
+      std::printf("{\"bench\":\"kinematic_held\",\"model\":\"%s\",\"frames\":%zu,\"warm_frames\":%zu,"
+                  "\"first_frame_eigenpairs\":%.4f,\"later_frames_eigenpairs\":%.4f,\"later_over_first_eigenpairs\":%.3f}\n",
+                  q.model.c_str(), held.size(), warm, first, later, later / first);
+      std::fflush(stdout);
     }
 
     // The first frame alone through the method: the per-frame pipeline.
@@ -231,10 +277,10 @@ int main(int argc, char** argv)
                 "\"time_per_frame\":%.3f,\"whole_sequence\":%.3f,\"whole_sequence_wall\":%.3f,\"pipeline_one_frame\":%.3f,\"bare_ldlt\":%.3f,"
                 "\"sparselu\":%.3f,\"ours\":%.3f,\"pipeline_over_bare_ldlt\":%.3f,\"ours_over_sparselu\":%.3f,"
                 "\"first_frame_eigenpairs\":%.3f,\"later_frames_eigenpairs\":%.3f,\"later_over_first_eigenpairs\":%.3f,"
-                "\"paper_time_per_frame\":%.2f}\n",
+                "\"warm_frames\":%zu,\"paper_time_per_frame\":%.2f}\n",
                 row.model.c_str(), row.vertices, row.frames, row.regions, row.per_frame, row.whole, row.whole_wall, row.pipeline,
                 row.bare, row.sparselu, row.ours, row.pipeline / row.bare, row.ours / row.sparselu, row.first, row.later,
-                row.later / row.first, row.paper);
+                row.later / row.first, row.warm, row.paper);
     std::fflush(stdout);
     rows.push_back(row);
   }
