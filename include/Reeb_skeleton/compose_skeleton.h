@@ -143,11 +143,17 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
 
   // Every part one edge-connected set of vertices and of faces (doc/shape_quality.md).
   const bool connected = parameters::choose_parameter(parameters::get_parameter(np, internal_np::connected_parts), true);
-  if(connected) connect_region_vertices(mesh.arrays(), m.function, g);
+  std::vector<Index> vertex_rank;
+  if(connected) {
+    vertex_rank = vertex_ranks(m.function, g);
+    connect_region_vertices(mesh.arrays(), vertex_rank, m.function, g);
+  }
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
   assign_face_nodes(mesh, g, r);
-  if(connected) make_labels_connected(face_adjacency(mesh.mesh(), r.face_index_map), r.face_node);
+  if(connected)
+    make_labels_connected(face_adjacency(mesh.mesh(), r.face_index_map),
+                          face_ranks(mesh.mesh(), r.vertex_index_map, r.face_index_map, vertex_rank), r.face_node);
   write_outputs(mesh, r, np);
   timer.done("output");
   return r;

@@ -114,34 +114,29 @@ struct Part_connectivity
   double stray_fraction() const { return faces ? double(stray_faces) / double(faces) : 0.; }
 };
 
-template <class Label>
-Part_connectivity part_connectivity(const Soup& s, const std::vector<Label>& face_label)
+namespace detail {
+
+/// Union-find over `n` elements (path halving), for the counters below.
+struct Union_find
 {
-  const std::size_t nf = s.triangles.size();
-  // union-find over faces joined across edges with equal labels
-  std::vector<std::size_t> parent(nf);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
+  std::vector<std::size_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
+  std::size_t find(std::size_t x)
+  {
     while(parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
-  };
-  std::unordered_map<std::uint64_t, std::size_t> first_face; // edge -> a face holding it
-  const std::size_t nv = s.points.size();
-  for(std::size_t f = 0; f < nf; ++f)
-    for(int i = 0; i < 3; ++i) {
-      const std::uint64_t key = detail::edge_key(s.triangles[f][i], s.triangles[f][(i + 1) % 3], nv);
-      const auto it = first_face.find(key);
-      if(it == first_face.end()) {
-        first_face.emplace(key, f);
-        continue;
-      }
-      const std::size_t g = it->second;
-      if(face_label[g] == face_label[f]) parent[find(g)] = find(f);
-    }
-  std::map<Label, std::map<std::size_t, std::size_t> > sizes; // label -> root -> faces
-  for(std::size_t f = 0; f < nf; ++f) ++sizes[face_label[f]][find(f)];
+  }
+  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+};
+
+/// The summary of a labelling whose same-label neighbours `uf` has united.
+template <class Label>
+Part_connectivity summarise(const std::vector<Label>& label, Union_find& uf)
+{
+  std::map<Label, std::map<std::size_t, std::size_t> > sizes; // label -> root -> elements
+  for(std::size_t x = 0; x < label.size(); ++x) ++sizes[label[x]][uf.find(x)];
   Part_connectivity r;
-  r.faces = nf, r.labels = sizes.size();
+  r.faces = label.size(), r.labels = sizes.size();
   for(const auto& l : sizes) {
     std::size_t total = 0, largest = 0;
     for(const auto& c : l.second) total += c.second, largest = std::max(largest, c.second);
@@ -151,34 +146,38 @@ Part_connectivity part_connectivity(const Soup& s, const std::vector<Label>& fac
   return r;
 }
 
-/// The same for a vertex labelling: components of the soup's edges whose
-/// two ends carry the same label.
+} // namespace detail
+
+template <class Label>
+Part_connectivity part_connectivity(const Soup& s, const std::vector<Label>& face_label)
+{
+  const std::size_t nf = s.triangles.size();
+  // faces joined across edges with equal labels
+  detail::Union_find uf(nf);
+  std::unordered_map<std::uint64_t, std::size_t> first_face; // edge -> a face holding it
+  const std::size_t nv = s.points.size();
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const std::uint64_t key = detail::edge_key(s.triangles[f][i], s.triangles[f][(i + 1) % 3], nv);
+      const auto it = first_face.find(key);
+      if(it == first_face.end())
+        first_face.emplace(key, f);
+      else if(face_label[it->second] == face_label[f])
+        uf.unite(it->second, f);
+    }
+  return detail::summarise(face_label, uf);
+}
+
+/// The same for a vertex labelling (`faces` then counts vertices):
+/// components of the soup's edges whose two ends carry the same label.
 template <class Label>
 Part_connectivity vertex_part_connectivity(const Soup& s, const std::vector<Label>& vertex_label)
 {
-  const std::size_t n = s.points.size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  detail::Union_find uf(s.points.size());
   for(const Triangle& t : s.triangles)
-    for(int i = 0; i < 3; ++i) {
-      const std::size_t a = t[i], b = t[(i + 1) % 3];
-      if(vertex_label[a] == vertex_label[b]) parent[find(a)] = find(b);
-    }
-  std::map<Label, std::map<std::size_t, std::size_t> > sizes;
-  for(std::size_t v = 0; v < n; ++v) ++sizes[vertex_label[v]][find(v)];
-  Part_connectivity r;
-  r.faces = n, r.labels = sizes.size();
-  for(const auto& l : sizes) {
-    std::size_t total = 0, largest = 0;
-    for(const auto& c : l.second) total += c.second, largest = std::max(largest, c.second);
-    if(l.second.size() > 1) ++r.split_labels;
-    r.stray_faces += total - largest;
-  }
-  return r;
+    for(int i = 0; i < 3; ++i)
+      if(vertex_label[t[i]] == vertex_label[t[(i + 1) % 3]]) uf.unite(t[i], t[(i + 1) % 3]);
+  return detail::summarise(vertex_label, uf);
 }
 
 } // namespace testing

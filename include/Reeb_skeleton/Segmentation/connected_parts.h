@@ -27,6 +27,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -87,8 +88,10 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
 
 /// Makes every label's elements connected in `g`.  Per pass: the components
 /// of each label (elements joined by edges of `g` with equal labels); the
-/// largest one of a label is its *main* part (ties: the one holding the lowest
-/// element); every other piece goes to the label whose main part it shares
+/// largest one of a label is its *main* part (ties: the one holding the
+/// element of lowest `rank`, a permutation of the elements that does not
+/// depend on their numbering, so that the result follows a re-ordering of the
+/// mesh); every other piece goes to the label whose main part it shares
 /// the most edges with (ties: the lowest label).  A piece that touches no
 /// main part waits for the next pass; there is one as long as a stray piece
 /// remains (each connected component of `g` has a main part next to its
@@ -96,7 +99,8 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
 /// `labels` are non-negative integers.  O(passes * (n + edges)), one or two
 /// passes in practice.
 template <class Label>
-std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels)
+std::size_t make_labels_connected(const Adjacency& g, const std::vector<Mesh_arrays::index>& rank,
+                                  std::vector<Label>& labels)
 {
   typedef Mesh_arrays::index index;
   const index n = g.size();
@@ -117,7 +121,7 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
         const index u = g.target[k];
         if(u > v && labels[u] == labels[v]) {
           const index a = find(u), b = find(v);
-          if(a != b) parent[std::max(a, b)] = std::min(a, b); // the root is the lowest element
+          if(a != b) parent[rank[a] < rank[b] ? b : a] = rank[a] < rank[b] ? a : b; // root: the lowest rank
         }
       }
     std::fill(size.begin(), size.end(), 0);
@@ -127,7 +131,7 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
     for(index v = 0; v < n; ++v) {
       if(parent[v] != v) continue;
       index& m = main_of[std::size_t(labels[v])];
-      if(m == -1 || size[v] > size[m]) m = v; // roots are visited by increasing element: ties keep the lowest
+      if(m == -1 || size[v] > size[m] || (size[v] == size[m] && rank[v] < rank[m])) m = v;
     }
     bool stray = false;
     for(index v = 0; v < n && !stray; ++v) stray = parent[v] == v && main_of[std::size_t(labels[v])] != v;
@@ -176,13 +180,56 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
   }
 }
 
+/// The vertices' positions in the sweep order of `g` (by increasing `f`,
+/// ties by index, when the builder recorded no order): the rank that breaks
+/// ties in `make_labels_connected`, independent of the numbering.
+inline std::vector<Mesh_arrays::index> vertex_ranks(const std::vector<double>& f, const Region_graph& g)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<index> order;
+  if(g.order.size() == g.owner.size())
+    order.assign(g.order.begin(), g.order.end());
+  else {
+    order.resize(g.owner.size());
+    std::iota(order.begin(), order.end(), index(0));
+    std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] < f[y] : x < y; });
+  }
+  std::vector<index> rank(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
+  return rank;
+}
+
+/// The faces of `tm` ranked by the ranks of their vertices, highest first
+/// (two faces of a valid mesh never share all three vertices).
+template <class TriangleMesh, class VertexIndexMap, class FaceIndexMap>
+std::vector<Mesh_arrays::index> face_ranks(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexMap fim,
+                                           const std::vector<Mesh_arrays::index>& vertex_rank)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<std::array<index, 3> > key(num_faces(tm), std::array<index, 3>{{-1, -1, -1}});
+  for(auto f : faces(tm)) {
+    std::array<index, 3>& k = key[std::size_t(get(fim, f))];
+    int i = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      if(i < 3) k[i++] = vertex_rank[std::size_t(get(vim, v))];
+    std::sort(k.begin(), k.end(), std::greater<index>());
+  }
+  std::vector<index> order(key.size());
+  std::iota(order.begin(), order.end(), index(0));
+  std::sort(order.begin(), order.end(), [&](index x, index y) { return key[x] < key[y]; });
+  std::vector<index> rank(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
+  return rank;
+}
+
 /// Makes the vertex set of every node of `g` edge-connected
-/// (`make_labels_connected` on the owners), then rebuilds each node's vertex
+/// (`make_labels_connected` on the owners, ties by `rank`, see `vertex_ranks`), then rebuilds each node's vertex
 /// list (in sweep order), function range and point sum.  Returns the number
 /// of vertices that changed node.
-inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vector<double>& f, Region_graph& g)
+inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank,
+                                           const std::vector<double>& f, Region_graph& g)
 {
-  std::size_t moved = make_labels_connected(vertex_adjacency(a), g.owner);
+  std::size_t moved = make_labels_connected(vertex_adjacency(a), rank, g.owner);
   if(moved == 0) return 0;
   // A node that owns no vertex (a hole's boundary node, or one emptied here)
   // keeps the value range and point its builder gave it.
