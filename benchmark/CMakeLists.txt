@@ -52,3 +52,5 @@ reeb_skeleton_add_benchmark(kinematic_benchmark kinematic_benchmark.cpp)
 # Feature points, constrictions, parts and ring leaves against the ground
 # truth of procedural articulated shapes (clean, moved, noisy, re-meshed).
 reeb_skeleton_add_benchmark(shape_quality_benchmark shape_quality_benchmark.cpp)
+# What the input and answer checks cost against the pipeline they guard.
+reeb_skeleton_add_benchmark(input_checks_benchmark input_checks_benchmark.cpp)
