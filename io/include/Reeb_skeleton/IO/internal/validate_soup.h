@@ -101,16 +101,15 @@ inline std::vector<Soup_half_edge> sorted_half_edges(const std::vector<Soup_tria
   return halves;
 }
 
-/// Checks the soup and returns its triangles, each oriented consistently with
-/// its neighbours.  `reoriented` receives the number of faces whose vertex
-/// order had to be reversed (faces keep their index and first vertex).
+/// The checks of a soup that need no adjacency: a face, indices that exist,
+/// triangles, finite coordinates, no degenerate face, no isolated vertex.
+/// Returns the triangles as read.
 template <class Point, class PolygonRange>
-std::vector<Soup_triangle> validate_soup(const std::vector<Point>& points, const PolygonRange& polygons,
-                                         const std::string& path, std::size_t& reoriented)
+std::vector<Soup_triangle> checked_soup_triangles(const std::vector<Point>& points, const PolygonRange& polygons,
+                                                  const std::string& path)
 {
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   const std::size_t nv = points.size(), nf = polygons.size();
-  reoriented = 0;
 
   if(nf == 0)
     soup_fail(Input_problem::empty_mesh, path,
@@ -193,6 +192,18 @@ std::vector<Soup_triangle> validate_soup(const std::vector<Point>& points, const
     }
   }
 
+  return tris;
+}
+
+/// Pairs the edges of the checked triangles `tris` of a soup of `nv`
+/// vertices, rejects non-manifold edges and vertices and non-orientable
+/// surfaces, and orients every face consistently with its neighbours.
+/// Returns the number of faces whose vertex order was reversed (faces keep
+/// their index and first vertex).
+inline std::size_t orient_soup_triangles(std::vector<Soup_triangle>& tris, std::size_t nv, const std::string& path)
+{
+  const std::size_t nf = tris.size();
+  std::size_t reoriented = 0;
   const std::vector<Soup_half_edge> halves = sorted_half_edges(tris, nv);
 
   {
@@ -329,6 +340,18 @@ std::vector<Soup_triangle> validate_soup(const std::vector<Point>& points, const
       std::swap(tris[f][1], tris[f][2]);
       ++reoriented;
     }
+  return reoriented;
+}
+
+/// Checks the soup and returns its triangles, each oriented consistently with
+/// its neighbours (`checked_soup_triangles`, then `orient_soup_triangles`).
+/// `reoriented` receives the number of faces whose vertex order was reversed.
+template <class Point, class PolygonRange>
+std::vector<Soup_triangle> validate_soup(const std::vector<Point>& points, const PolygonRange& polygons,
+                                         const std::string& path, std::size_t& reoriented)
+{
+  std::vector<Soup_triangle> tris = checked_soup_triangles(points, polygons, path);
+  reoriented = orient_soup_triangles(tris, points.size(), path);
   return tris;
 }
 
