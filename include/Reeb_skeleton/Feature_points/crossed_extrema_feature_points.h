@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <queue>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -73,19 +74,22 @@ inline std::vector<Mesh_arrays::index> farthest_per_component(const std::vector<
   return far;
 }
 
-/// Local extrema of `f`: vertices whose real neighbours are all strictly
-/// higher (minimum) or all strictly lower (maximum), extended to plateaus
-/// (connected sets of vertices of equal value): every vertex of a plateau
-/// whose outside neighbours are all strictly higher or all strictly lower.
-/// Without ties this is the strict definition; with an integer distance (the
-/// ring distance) most extrema are plateaus, and the strict definition finds
-/// almost none.  The acceptance in `crossed_extrema_on_indices` keeps one
-/// point per epsilon-neighbourhood.  By increasing index.
-inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const std::vector<double>& f)
+/// A plateau of `f` (a connected set of real vertices of equal value, as
+/// large as it can be) whose outside neighbours are all strictly lower
+/// (`maximum`) or all strictly higher.
+struct Extremal_plateau
+{
+  std::vector<Mesh_arrays::index> members; // in the order found
+  bool maximum;
+};
+
+/// The extremal plateaus of `f`, by increasing lowest member.
+inline std::vector<Extremal_plateau> extremal_plateaus(const Mesh_arrays& a, const std::vector<double>& f)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
-  std::vector<index> e, plateau(n, -1), members;
+  std::vector<Extremal_plateau> out;
+  std::vector<index> plateau(n, -1), members;
   for(index s = 0; s < n; ++s) {
     if(plateau[s] != -1) continue;
     plateau[s] = s;
@@ -105,66 +109,25 @@ inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const
         higher = higher && f[u] < f[v];
       }
     }
-    if(any && (lower || higher)) e.insert(e.end(), members.begin(), members.end());
+    if(any && (lower || higher)) out.push_back({members, higher});
   }
-  std::sort(e.begin(), e.end());
-  return e;
+  return out;
 }
 
-/// Topological persistence of the maxima of `f` (0-dimensional persistence
-/// of the superlevel sets, elder rule), by union-find over the vertices in
-/// decreasing order of f (ties: lowest index first): a component is born at
-/// its maximum and dies when it meets an elder one at a saddle s, with
-/// persistence f(maximum) - f(s).  Per real vertex: the persistence of the
-/// maximum whose plateau (the vertices of its value connected to it when it
-/// is born) holds the vertex, +infinity for the highest maximum of each
-/// connected component, 0 for every other vertex.  `order`: the real
-/// vertices by decreasing f, ties by increasing index (`decreasing_order`).
-/// O(n) after the sort.
-inline std::vector<double> maximum_persistence(const Mesh_arrays& a, const std::vector<double>& f,
-                                               const std::vector<Mesh_arrays::index>& order)
+/// Local extrema of `f`: vertices whose real neighbours are all strictly
+/// higher (minimum) or all strictly lower (maximum), extended to plateaus
+/// (connected sets of vertices of equal value): every vertex of a plateau
+/// whose outside neighbours are all strictly higher or all strictly lower.
+/// Without ties this is the strict definition; with an integer distance (the
+/// ring distance) most extrema are plateaus, and the strict definition finds
+/// almost none.  The acceptance in `crossed_extrema_on_indices` keeps one
+/// point per epsilon-neighbourhood.  By increasing index.
+inline std::vector<Mesh_arrays::index> local_extrema(const Mesh_arrays& a, const std::vector<double>& f)
 {
-  typedef Mesh_arrays::index index;
-  const index n = a.number_of_real_vertices;
-  std::vector<index> parent(n, -1), peak(n, -1), plateau(n, -1);
-  auto find = [&](index x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::vector<double> persistence(n, 0.);
-  std::vector<index> roots;
-  for(index v : order) {
-    roots.clear();
-    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
-      const index u = a.target[*h];
-      if(a.is_virtual(u) || parent[u] == -1) continue;
-      const index r = find(u);
-      if(std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
-    }
-    if(roots.empty()) { // a new maximum
-      parent[v] = v, peak[v] = v, plateau[v] = v;
-      persistence[v] = std::numeric_limits<double>::infinity();
-      continue;
-    }
-    // The elder: the component of the highest peak (ties: lowest index).
-    index elder = roots[0];
-    for(index r : roots) {
-      const index p = peak[r], q = peak[elder];
-      if(f[p] > f[q] || (f[p] == f[q] && p < q)) elder = r;
-    }
-    for(index r : roots)
-      if(r != elder) {
-        persistence[peak[r]] = f[peak[r]] - f[v];
-        parent[r] = elder;
-      }
-    parent[v] = elder;
-    // v extends the plateau of its peak when it has the peak's value and joins no other component.
-    if(roots.size() == 1 && f[v] == f[peak[elder]]) plateau[v] = peak[elder];
-  }
-  std::vector<double> out(n, 0.);
-  for(index v = 0; v < n; ++v)
-    if(plateau[v] != -1) out[v] = persistence[plateau[v]];
-  return out;
+  std::vector<Mesh_arrays::index> e;
+  for(const Extremal_plateau& p : extremal_plateaus(a, f)) e.insert(e.end(), p.members.begin(), p.members.end());
+  std::sort(e.begin(), e.end());
+  return e;
 }
 
 /// The real vertices by decreasing `f`, ties by increasing index.  The
@@ -199,23 +162,248 @@ inline std::vector<Mesh_arrays::index> reversed_order(const std::vector<double>&
   return r;
 }
 
+/// The edge graph of the real vertices of `a` renumbered by a permutation:
+/// element i is vertex `vertex[i]`, `rank[v]` the element of vertex v, and
+/// the neighbours of element i are `target[begin[i] .. begin[i + 1])` (in
+/// the order of the vertex's out-halfedges).
+struct Renumbered_graph
+{
+  typedef Mesh_arrays::index index;
+  std::vector<index> vertex, rank, begin, target;
+
+  Renumbered_graph(const Mesh_arrays& a, std::vector<index> permutation)
+    : vertex(std::move(permutation)), rank(vertex.size()), begin(vertex.size() + 1, 0)
+  {
+    const index n = index(vertex.size());
+    for(index i = 0; i < n; ++i) rank[std::size_t(vertex[std::size_t(i)])] = i;
+    for(index v = 0; v < n; ++v)
+      for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+        if(!a.is_virtual(a.target[*h])) ++begin[std::size_t(rank[std::size_t(v)]) + 1];
+    for(index i = 0; i < n; ++i) begin[std::size_t(i) + 1] += begin[std::size_t(i)];
+    target.resize(std::size_t(begin[std::size_t(n)]));
+    // Filled vertex by vertex (the halfedges are read in memory order; the
+    // writes land where the rank says).
+    std::vector<index> next(begin.begin(), begin.end() - 1);
+    for(index v = 0; v < n; ++v)
+      for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+        if(!a.is_virtual(a.target[*h]))
+          target[std::size_t(next[std::size_t(rank[std::size_t(v)])]++)] = rank[std::size_t(a.target[*h])];
+  }
+};
+
+/// Topological persistence of the maxima of `g` (0-dimensional persistence
+/// of the superlevel sets, elder rule), by union-find over the vertices in
+/// decreasing order of g (ties: lowest index first): a component is born at
+/// its maximum and dies when it meets an elder one at a saddle s, with
+/// persistence g(maximum) - g(s).  Per element of `graph`: the persistence
+/// of the maximum whose plateau (the vertices of its value connected to it
+/// when it is born) holds the element, +infinity for the highest maximum of
+/// each connected component, 0 for every other element.  `g` is indexed by
+/// element; `sequence`: the elements by decreasing g, ties by increasing
+/// vertex index.  O(n) after the sort.
+///
+/// Why renumbered: the sweep visits the vertices by value, at random in the
+/// mesh's numbering, and each visit reads the union-find entries of the
+/// neighbours; numbered by f, neighbours (of close values) are close in
+/// memory.  This halved the stage on 500k vertices, with the same answer
+/// (test_quality.cpp compares it with the plain union-find).
+inline std::vector<double> maximum_persistence(const Renumbered_graph& graph, const std::vector<double>& g,
+                                               const std::vector<Mesh_arrays::index>& sequence)
+{
+  typedef Mesh_arrays::index index;
+  const index n = index(graph.vertex.size());
+  std::vector<index> parent(n, -1), peak(n, -1), plateau(n, -1);
+  auto find = [&](index x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<double> persistence(n, 0.);
+  std::vector<index> roots;
+  for(index v : sequence) {
+    roots.clear();
+    for(index k = graph.begin[v]; k < graph.begin[v + 1]; ++k) {
+      const index u = graph.target[k];
+      if(parent[u] == -1) continue;
+      const index r = find(u);
+      if(std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    if(roots.empty()) { // a new maximum
+      parent[v] = v, peak[v] = v, plateau[v] = v;
+      persistence[v] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    // The elder: the component of the highest peak (ties: lowest vertex index).
+    index elder = roots[0];
+    for(index r : roots) {
+      const index p = peak[r], q = peak[elder];
+      if(g[p] > g[q] || (g[p] == g[q] && graph.vertex[p] < graph.vertex[q])) elder = r;
+    }
+    for(index r : roots)
+      if(r != elder) {
+        persistence[peak[r]] = g[peak[r]] - g[v];
+        parent[r] = elder;
+      }
+    parent[v] = elder;
+    // v extends the plateau of its peak when it has the peak's value and joins no other component.
+    if(roots.size() == 1 && g[v] == g[peak[elder]]) plateau[v] = peak[elder];
+  }
+  std::vector<double> out(n, 0.);
+  for(index v = 0; v < n; ++v)
+    if(plateau[v] != -1) out[v] = persistence[plateau[v]];
+  return out;
+}
+
+/// `persistent_extrema` from the persistence of every vertex: one sort
+/// serves both functions (the order of -f is that of f reversed).
+inline std::vector<Mesh_arrays::index> persistent_extrema_by_union_find(const Mesh_arrays& a, const std::vector<double>& f,
+                                                          double threshold)
+{
+  typedef Mesh_arrays::index index;
+  const std::vector<index> order = decreasing_order(a, f);
+  std::vector<index> down_order = reversed_order(f, order);
+  const Renumbered_graph graph(a, order);
+  const index n = index(order.size());
+  std::vector<index> sequence(static_cast<std::size_t>(n));
+  for(index i = 0; i < n; ++i) sequence[std::size_t(i)] = i;
+  std::vector<double> g(static_cast<std::size_t>(n));
+  for(index i = 0; i < n; ++i) g[std::size_t(i)] = f[std::size_t(graph.vertex[std::size_t(i)])];
+  const std::vector<double> up = maximum_persistence(graph, g, sequence);
+  for(index& v : down_order) v = graph.rank[std::size_t(v)];
+  for(double& x : g) x = -x;
+  const std::vector<double> down = maximum_persistence(graph, g, down_order);
+  std::vector<index> e;
+  for(index v : local_extrema(a, f)) {
+    const std::size_t i = std::size_t(graph.rank[std::size_t(v)]);
+    if(up[i] >= threshold || down[i] >= threshold) e.push_back(v);
+  }
+  return e;
+}
+
+/// The members of `members` (an extremal plateau of a maximum of g) that
+/// the union-find of `maximum_persistence` attaches to the plateau's lowest
+/// member p0, which carries the plateau's persistence: the members join in
+/// increasing index (their value is equal, their outside neighbours come
+/// later), a member that meets no earlier member starts its own component
+/// (persistence 0: it meets p0's inside the plateau), one that meets two
+/// components joins none.  By increasing index.
+inline std::vector<Mesh_arrays::index> members_on_first_peak(const Mesh_arrays& a, const std::vector<double>& f,
+                                                             std::vector<Mesh_arrays::index> members)
+{
+  typedef Mesh_arrays::index index;
+  std::sort(members.begin(), members.end());
+  const index m = index(members.size());
+  std::vector<index> parent(m), roots, out;
+  auto find = [&](index x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(index i = 0; i < m; ++i) {
+    const index v = members[i];
+    roots.clear();
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index u = a.target[*h];
+      if(a.is_virtual(u) || f[u] != f[v] || u > v) continue; // an equal neighbour is a member
+      const index r = find(index(std::lower_bound(members.begin(), members.end(), u) - members.begin()));
+      if(std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    // A root is its component's lowest member, its peak (the elder among equal values).
+    const index elder = roots.empty() ? i : *std::min_element(roots.begin(), roots.end());
+    for(index r : roots) parent[r] = elder;
+    parent[i] = elder;
+    if(roots.size() <= 1 && elder == 0) out.push_back(v);
+  }
+  return out;
+}
+
+/// Whether the persistence of the extremal plateau `p` of f (as a maximum
+/// of g = f, or of g = -f for a minimum), that of `maximum_persistence` at
+/// its lowest member p0, is at least `threshold` > 0.  A priority flood from
+/// the plateau, earliest vertex of the union-find's order first (g
+/// decreasing, ties by increasing index): p0's component dies at the latest
+/// vertex flooded before the first one earlier than p0 (the minimax path to
+/// an elder component), so the flood stops there, or as soon as it is
+/// `threshold` below p0 (the persistence can only grow), or when it has
+/// flooded the whole component (p0 is its highest point).  Floods at most
+/// `budget` vertices (less what it floods is taken from it); -1 when that is
+/// not enough.  `mark`: per real vertex, the last flood that reached it.
+inline int plateau_is_persistent(const Mesh_arrays& a, const std::vector<double>& f, const Extremal_plateau& p,
+                                 double threshold, Mesh_arrays::index flood, std::vector<Mesh_arrays::index>& mark,
+                                 std::size_t& budget)
+{
+  typedef Mesh_arrays::index index;
+  typedef std::pair<double, index> Entry; // (g, vertex)
+  const double sign = p.maximum ? 1. : -1.;
+  auto g = [&](index v) { return sign * f[std::size_t(v)]; };
+  // Top of the queue: the earliest in the union-find's order.
+  auto later = [](const Entry& x, const Entry& y) {
+    return x.first != y.first ? x.first < y.first : x.second > y.second;
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  const index p0 = *std::min_element(p.members.begin(), p.members.end());
+  const Entry first{g(p0), p0};
+  for(index v : p.members) mark[std::size_t(v)] = flood;
+  auto push_neighbours = [&](index v) {
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index u = a.target[*h];
+      if(a.is_virtual(u) || mark[std::size_t(u)] == flood) continue;
+      mark[std::size_t(u)] = flood;
+      queue.emplace(g(u), u);
+    }
+  };
+  for(index v : p.members) push_neighbours(v);
+  // The latest vertex flooded so far, where p0's component would die now
+  // (the plateau's outside neighbours all come after the plateau).
+  Entry latest = first;
+  while(!queue.empty()) {
+    const Entry w = queue.top();
+    queue.pop();
+    if(later(first, w)) return first.first - latest.first >= threshold; // w is earlier than p0: p0 dies at latest
+    if(later(w, latest)) latest = w;
+    if(first.first - latest.first >= threshold) return 1;
+    if(budget == 0) return -1;
+    --budget;
+    push_neighbours(w.second);
+  }
+  return 1; // p0 is the highest point of its component: infinite persistence
+}
+
 /// The local extrema of `local_extrema()` whose persistence (as a maximum
 /// of f, or as a maximum of -f for a minimum) is at least `threshold`:
 /// a bump of the surface makes a maximum of a distance function that dies
 /// at a saddle only as far below it as the bump is high; a limb's tip rises
 /// by the limb's length above the saddle where the limb joins the body.
+///
+/// Why floods: the persistence of every vertex (`maximum_persistence`, a
+/// sort and two union-finds over the mesh) was the largest part of the
+/// feature-point stage, and only the extrema's is needed, and only whether
+/// it reaches the threshold: a flood from each extremum stops a threshold
+/// below it or at its saddle, a few vertices for a bump, a cap for a tip.
+/// The union-find answers when the floods would visit more than
+/// `flood_budget` vertices (default: a quarter of the mesh); both give the
+/// same answer (test_quality.cpp compares them).
 inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, const std::vector<double>& f,
-                                                          double threshold)
+                                                          double threshold, std::size_t flood_budget = std::size_t(-1))
 {
   typedef Mesh_arrays::index index;
-  const std::vector<index> order = decreasing_order(a, f);
-  const std::vector<double> up = maximum_persistence(a, f, order);
-  std::vector<double> minus(f.size());
-  for(std::size_t i = 0; i < f.size(); ++i) minus[i] = -f[i];
-  const std::vector<double> down = maximum_persistence(a, minus, reversed_order(f, order));
+  const index n = a.number_of_real_vertices;
+  const std::vector<Extremal_plateau> plateaus = extremal_plateaus(a, f);
   std::vector<index> e;
-  for(index v : local_extrema(a, f))
-    if(up[v] >= threshold || down[v] >= threshold) e.push_back(v);
+  if(!(threshold > 0.)) { // every persistence is at least 0
+    for(const Extremal_plateau& p : plateaus) e.insert(e.end(), p.members.begin(), p.members.end());
+    std::sort(e.begin(), e.end());
+    return e;
+  }
+  std::size_t budget = flood_budget == std::size_t(-1) ? std::size_t(n) / 4 : flood_budget;
+  std::vector<index> mark(static_cast<std::size_t>(n), -1);
+  for(std::size_t k = 0; k < plateaus.size(); ++k) {
+    const int persistent = plateau_is_persistent(a, f, plateaus[k], threshold, index(k), mark, budget);
+    if(persistent == -1) return persistent_extrema_by_union_find(a, f, threshold);
+    if(persistent == 1) {
+      const std::vector<index> on_peak = members_on_first_peak(a, f, plateaus[k].members);
+      e.insert(e.end(), on_peak.begin(), on_peak.end());
+    }
+  }
+  std::sort(e.begin(), e.end());
   return e;
 }
 
