@@ -15,6 +15,8 @@
 
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
+#include <Reeb_skeleton/Feature_points/crossed_extrema_feature_points.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
 #include <CGAL/Polyhedron_3.h>
@@ -109,6 +111,46 @@ TEST_CASE("Noise of 0.2 % of the diagonal: feature points = tips, unrefined node
         mn, RS::parameters::refine_constrictions(false).extrema_rule(RS::Extrema_rule::literal));
       CHECK(literal.feature_points.size() >= rn.feature_points.size());
     }
+}
+
+TEST_CASE("Persistent extrema: the floods from each extremum and the union-find over all vertices agree",
+          "[quality][persistence]")
+{
+  // Distance functions of random shapes, clean and noisy, as they are and
+  // rounded (plateaus, ties broken by index), at thresholds that keep from
+  // most to few extrema; a budget of 0 makes every call take the
+  // union-find, one of 40 vertices makes it give up the floods midway.
+  std::size_t filtered = 0;
+  for(const char* family : {"star", "hand", "torus"})
+    for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {
+      const Mesh m = T::soup_to_mesh<Mesh>(instance(family, 9000u, variant).soup);
+      const RS::Mesh_arrays a = RS::make_mesh_arrays(m);
+      const std::size_t n = std::size_t(a.number_of_real_vertices);
+      for(std::size_t source : {std::size_t(0), n / 3}) {
+        std::vector<double> f;
+        RS::internal::edge_dijkstra(a, {RS::Index(source)}, f);
+        f.resize(n);
+        const double top = *std::max_element(f.begin(), f.end());
+        for(double& x : f) x /= top;
+        for(double steps : {0., 64., 512.}) {
+          std::vector<double> g = f;
+          if(steps > 0.)
+            for(double& x : g) x = std::floor(x * steps) / steps;
+          const std::vector<RS::Index> all = RS::internal::local_extrema(a, g);
+          for(double threshold : {0.002, 0.01, 0.05}) {
+            INFO(family << " " << T::to_string(variant) << " source " << source << " steps " << steps
+                        << " threshold " << threshold);
+            const std::vector<RS::Index> floods = RS::internal::persistent_extrema(a, g, threshold);
+            CHECK(floods == RS::internal::persistent_extrema_by_union_find(a, g, threshold));
+            CHECK(floods == RS::internal::persistent_extrema(a, g, threshold, 0));
+            CHECK(floods == RS::internal::persistent_extrema(a, g, threshold, 40));
+            CHECK(std::includes(all.begin(), all.end(), floods.begin(), floods.end()));
+            filtered += all.size() - floods.size();
+          }
+        }
+      }
+    }
+  CHECK(filtered > 0); // the thresholds dropped extrema: the comparison saw both answers
 }
 
 TEST_CASE("Resampling: two resolutions give the same feature points and constrictions", "[quality][resampling]")

@@ -50,6 +50,7 @@ inline Adjacency vertex_adjacency(const Mesh_arrays& a)
   Adjacency g;
   const index n = a.number_of_real_vertices;
   g.begin.assign(n + 1, 0);
+  g.target.reserve(a.out.size());
   for(index v = 0; v < n; ++v) {
     g.begin[v] = index(g.target.size());
     for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
@@ -77,6 +78,7 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
     }
   }
   g.begin.assign(n + 1, 0);
+  g.target.reserve(3 * std::size_t(n));
   for(index i = 0; i < n; ++i) {
     g.begin[i] = index(g.target.size());
     for(int k = 0; k < count[i]; ++k) g.target.push_back(across[i][k]);
@@ -93,8 +95,8 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
 /// main part waits for the next pass; there is one as long as a stray piece
 /// remains (each connected component of `g` has a main part next to its
 /// strays), so the passes end.  Returns the number of elements moved.
-/// `labels` are non-negative integers.  O(passes * (n + edges)), one or two
-/// passes in practice.
+/// `labels` are non-negative integers.  O(passes * (n + edges)), one pass
+/// when every stray piece touches a main part.
 template <class Label>
 std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels)
 {
@@ -120,31 +122,33 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
           if(a != b) parent[std::max(a, b)] = std::min(a, b); // the root is the lowest element
         }
       }
+    // Every element's root, once: `parent` becomes flat (the later passes
+    // read it directly instead of calling find per element and per edge).
     std::fill(size.begin(), size.end(), 0);
     Label max_label = 0;
-    for(index v = 0; v < n; ++v) ++size[find(v)], max_label = std::max(max_label, labels[v]);
+    for(index v = 0; v < n; ++v) {
+      parent[v] = parent[parent[v]]; // roots are lower than their elements: parent[v]'s is final
+      ++size[parent[v]], max_label = std::max(max_label, labels[v]);
+    }
     main_of.assign(std::size_t(max_label) + 1, -1);
     for(index v = 0; v < n; ++v) {
       if(parent[v] != v) continue;
       index& m = main_of[std::size_t(labels[v])];
       if(m == -1 || size[v] > size[m]) m = v; // roots are visited by increasing element: ties keep the lowest
     }
-    bool stray = false;
-    for(index v = 0; v < n && !stray; ++v) stray = parent[v] == v && main_of[std::size_t(labels[v])] != v;
-    if(!stray) return moved;
+    std::size_t strays = 0;
+    for(index v = 0; v < n; ++v) strays += parent[v] == v && main_of[std::size_t(labels[v])] != v;
+    if(strays == 0) return moved;
     // Elements of each stray piece.
     members_begin.assign(n + 1, 0);
-    for(index v = 0; v < n; ++v) ++members_begin[find(v) + 1];
+    for(index v = 0; v < n; ++v) ++members_begin[parent[v] + 1];
     std::partial_sum(members_begin.begin(), members_begin.end(), members_begin.begin());
     members.resize(n);
     {
       std::vector<index> fill(members_begin.begin(), members_begin.end() - 1);
-      for(index v = 0; v < n; ++v) members[fill[find(v)]++] = v;
+      for(index v = 0; v < n; ++v) members[fill[parent[v]]++] = v;
     }
-    auto is_main = [&](index v) {
-      const index r = find(v);
-      return main_of[std::size_t(labels[v])] == r;
-    };
+    auto is_main = [&](index v) { return main_of[std::size_t(labels[v])] == parent[v]; };
     votes.assign(main_of.size(), 0);
     std::vector<std::pair<index, Label> > decisions;
     for(index r = 0; r < n; ++r) {
@@ -173,6 +177,9 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
         labels[members[i]] = d.second;
         ++moved;
       }
+    // When every stray piece went to a main part it touches, each label is
+    // its main part and pieces that touch it: connected, no pass to check it.
+    if(decisions.size() == strays) return moved;
   }
 }
 
@@ -186,7 +193,14 @@ inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vect
   if(moved == 0) return 0;
   // A node that owns no vertex (a hole's boundary node, or one emptied here)
   // keeps the value range and point its builder gave it.
-  const std::vector<Region_node> before = g.nodes;
+  struct Kept
+  {
+    double f_min, f_max;
+    Vec3 sum;
+  };
+  std::vector<Kept> before;
+  before.reserve(g.nodes.size());
+  for(const Region_node& d : g.nodes) before.push_back({d.f_min, d.f_max, d.sum});
   for(Region_node& d : g.nodes) {
     d.vertices.clear();
     d.f_min = std::numeric_limits<double>::infinity(), d.f_max = -std::numeric_limits<double>::infinity();
