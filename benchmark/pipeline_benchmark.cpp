@@ -5,7 +5,7 @@
 // on the same mesh in the same run (the baseline), on the meshes of the
 // shared collection and on a procedural star at ~10k, ~100k and ~1M faces.
 //
-//   pipeline_benchmark [SHARED_DATA_DIR] [--quick] [--stars-only]
+//   pipeline_benchmark [SHARED_DATA_DIR] [--quick] [--stars-only] [--runs N]
 //
 // Prints one JSON line per mesh and stage, then one summary line per mesh:
 //   {"bench":"pipeline","mesh":...,"V":...,"F":...,"stage":...,"seconds":...}
@@ -22,7 +22,9 @@
 //   the paper's rules (1-ring extrema, concavity minima, the sweep's regions).
 // `--stars-only` skips the shared collection.
 // Single-threaded: every figure is one core.  Below 200k vertices every time
-// is the best of three runs.
+// (the read too) is the best of three runs, above it of one; `--runs N`
+// makes it N everywhere (on a shared machine a single run of the 1M-face
+// star moved the goal's ratio by 0.4 between two runs).
 
 #include "benchmark_support.h"
 
@@ -44,6 +46,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -117,6 +120,9 @@ double bgl_dijkstra(const Mesh& m, const std::vector<Mesh::Vertex_index>& source
   return now() - t;
 }
 
+/// `--runs N`: every time is the best of N runs (default: 3 below 200k vertices, else 1).
+int forced_runs = 0;
+
 void benchmark(const std::string& name, const std::string& path)
 {
   Mesh m;
@@ -127,11 +133,17 @@ void benchmark(const std::string& name, const std::string& path)
     std::printf("{\"bench\":\"pipeline\",\"mesh\":\"%s\",\"skipped\":\"%s\"}\n", name.c_str(), e.what());
     return;
   }
-  const double read = now() - t0;
+  double read = now() - t0;
+  const int runs = forced_runs > 0 ? forced_runs : (num_vertices(m) > 200000 ? 1 : 3);
+  for(int i = 1; i < runs; ++i) { // the read is timed like the rest: best of `runs`
+    Mesh again;
+    const double t = now();
+    RS::IO::read_mesh(path, again);
+    read = std::min(read, now() - t);
+  }
   line(name, m, "read", read);
 
   // The pipeline: feature points, mapping function, sweep, graph.
-  const int runs = num_vertices(m) > 200000 ? 1 : 3;
   const auto plain =
     best_of(runs, [&] { return RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false)); });
   for(const auto& t : plain.timings) line(name, m, t.first, t.second);
@@ -241,6 +253,7 @@ int main(int argc, char** argv)
     const std::string a = argv[i];
     if(a == "--quick") quick = true;
     else if(a == "--stars-only") stars_only = true;
+    else if(a == "--runs" && i + 1 < argc) forced_runs = std::max(1, std::atoi(argv[++i]));
     else shared = a;
   }
   RS::benchmark::print_build_line();

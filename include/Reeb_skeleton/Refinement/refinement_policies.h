@@ -21,6 +21,7 @@
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/exceptions.h>
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <type_traits>
@@ -95,7 +96,7 @@ public:
         // biased: its noise is skewed towards the peaks).  The defects are
         // unitless and the areas those of the normalised arrays.
         std::vector<double> defect = gaussian.angle_defect_values();
-        std::vector<double> area = internal::vertex_geometry(gaussian.arrays(), gaussian.triangles()).mixed_area;
+        std::vector<double> area = normalised_mixed_areas(gaussian);
         internal::smooth_over_rings(mesh.arrays(), defect, passes);
         internal::smooth_over_rings(mesh.arrays(), area, passes);
         r.contour_scalar.resize(defect.size());
@@ -149,6 +150,24 @@ public:
 
 private:
   static void check(const Constriction_options& o) { internal::check_constriction_options(o); }
+
+  /// The mixed areas of `gaussian`'s vertices in its arrays' normalised
+  /// unit.  Why not measured again: the vertex geometry (an atan2 per
+  /// corner) was a third of the curvature stage.  `gaussian` keeps them in
+  /// the input's unit, divided by scale^2, a power of two: that division is
+  /// exact, and the product undoes it, wherever the quotient is a normal
+  /// number; elsewhere (an extreme scale) they are measured again.
+  template <class TriangleMesh>
+  static std::vector<double> normalised_mixed_areas(const Gaussian_curvature<TriangleMesh>& gaussian)
+  {
+    const double s2 = gaussian.arrays().scale * gaussian.arrays().scale;
+    std::vector<double> area = gaussian.mixed_area_values();
+    for(double& x : area) {
+      if(!std::isnormal(x)) return internal::vertex_geometry(gaussian.arrays(), gaussian.triangles()).mixed_area;
+      x *= s2;
+    }
+    return area;
+  }
 
   Constriction_options options_;
   const Policy_type* policy_;
