@@ -131,7 +131,7 @@ std::size_t make_labels_connected(const Adjacency& g, const std::vector<Mesh_arr
     std::fill(size.begin(), size.end(), 0);
     Label max_label = 0;
     for(index v = 0; v < n; ++v) {
-      parent[v] = parent[parent[v]]; // roots are lower than their elements: parent[v]'s is final
+      parent[v] = find(v); // the halving leaves the entries already flat as they are
       ++size[parent[v]], max_label = std::max(max_label, labels[v]);
     }
     main_of.assign(std::size_t(max_label) + 1, -1);
@@ -221,9 +221,21 @@ std::vector<Mesh_arrays::index> face_ranks(const TriangleMesh& tm, VertexIndexMa
       if(i < 3) k[i++] = vertex_rank[std::size_t(get(vim, v))];
     std::sort(k.begin(), k.end(), std::greater<index>());
   }
-  std::vector<index> order(key.size());
-  std::iota(order.begin(), order.end(), index(0));
-  std::sort(order.begin(), order.end(), [&](index x, index y) { return key[x] < key[y]; });
+  // Why buckets: sorted through their keys (a comparison that reads them at
+  // random), the faces were the largest part of the clean-up on 1M faces.
+  // A counting sort by the highest vertex rank orders them, then the few
+  // faces of each bucket are sorted by the whole key (the keys are distinct:
+  // the same order).
+  std::vector<index> begin(vertex_rank.size() + 2, 0), order(key.size());
+  for(const auto& k : key) ++begin[std::size_t(k[0] + 2)]; // k[0] >= -1
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  for(std::size_t x = 0; x < key.size(); ++x) order[std::size_t(begin[std::size_t(key[x][0] + 1)]++)] = index(x);
+  for(std::size_t b = 0, first = 0; b + 1 < begin.size(); first = std::size_t(begin[b++])) {
+    const std::size_t last = std::size_t(begin[b]);
+    if(last - first > 1)
+      std::sort(order.begin() + std::ptrdiff_t(first), order.begin() + std::ptrdiff_t(last),
+                [&](index x, index y) { return key[x] < key[y]; });
+  }
   std::vector<index> rank(order.size());
   for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
   return rank;
