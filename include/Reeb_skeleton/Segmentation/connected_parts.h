@@ -27,6 +27,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -50,6 +51,7 @@ inline Adjacency vertex_adjacency(const Mesh_arrays& a)
   Adjacency g;
   const index n = a.number_of_real_vertices;
   g.begin.assign(n + 1, 0);
+  g.target.reserve(a.out.size());
   for(index v = 0; v < n; ++v) {
     g.begin[v] = index(g.target.size());
     for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
@@ -77,6 +79,7 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
     }
   }
   g.begin.assign(n + 1, 0);
+  g.target.reserve(3 * std::size_t(n));
   for(index i = 0; i < n; ++i) {
     g.begin[i] = index(g.target.size());
     for(int k = 0; k < count[i]; ++k) g.target.push_back(across[i][k]);
@@ -87,16 +90,19 @@ Adjacency face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
 
 /// Makes every label's elements connected in `g`.  Per pass: the components
 /// of each label (elements joined by edges of `g` with equal labels); the
-/// largest one of a label is its *main* part (ties: the one holding the lowest
-/// element); every other piece goes to the label whose main part it shares
+/// largest one of a label is its *main* part (ties: the one holding the
+/// element of lowest `rank`, a permutation of the elements that does not
+/// depend on their numbering, so that the result follows a re-ordering of the
+/// mesh); every other piece goes to the label whose main part it shares
 /// the most edges with (ties: the lowest label).  A piece that touches no
 /// main part waits for the next pass; there is one as long as a stray piece
 /// remains (each connected component of `g` has a main part next to its
 /// strays), so the passes end.  Returns the number of elements moved.
-/// `labels` are non-negative integers.  O(passes * (n + edges)), one or two
-/// passes in practice.
+/// `labels` are non-negative integers.  O(passes * (n + edges)), one pass
+/// when every stray piece touches a main part.
 template <class Label>
-std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels)
+std::size_t make_labels_connected(const Adjacency& g, const std::vector<Mesh_arrays::index>& rank,
+                                  std::vector<Label>& labels)
 {
   typedef Mesh_arrays::index index;
   const index n = g.size();
@@ -117,34 +123,36 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
         const index u = g.target[k];
         if(u > v && labels[u] == labels[v]) {
           const index a = find(u), b = find(v);
-          if(a != b) parent[std::max(a, b)] = std::min(a, b); // the root is the lowest element
+          if(a != b) parent[rank[a] < rank[b] ? b : a] = rank[a] < rank[b] ? a : b; // root: the lowest rank
         }
       }
+    // Every element's root, once: `parent` becomes flat (the later passes
+    // read it directly instead of calling find per element and per edge).
     std::fill(size.begin(), size.end(), 0);
     Label max_label = 0;
-    for(index v = 0; v < n; ++v) ++size[find(v)], max_label = std::max(max_label, labels[v]);
+    for(index v = 0; v < n; ++v) {
+      parent[v] = find(v); // the halving leaves the entries already flat as they are
+      ++size[parent[v]], max_label = std::max(max_label, labels[v]);
+    }
     main_of.assign(std::size_t(max_label) + 1, -1);
     for(index v = 0; v < n; ++v) {
       if(parent[v] != v) continue;
       index& m = main_of[std::size_t(labels[v])];
-      if(m == -1 || size[v] > size[m]) m = v; // roots are visited by increasing element: ties keep the lowest
+      if(m == -1 || size[v] > size[m] || (size[v] == size[m] && rank[v] < rank[m])) m = v;
     }
-    bool stray = false;
-    for(index v = 0; v < n && !stray; ++v) stray = parent[v] == v && main_of[std::size_t(labels[v])] != v;
-    if(!stray) return moved;
+    std::size_t strays = 0;
+    for(index v = 0; v < n; ++v) strays += parent[v] == v && main_of[std::size_t(labels[v])] != v;
+    if(strays == 0) return moved;
     // Elements of each stray piece.
     members_begin.assign(n + 1, 0);
-    for(index v = 0; v < n; ++v) ++members_begin[find(v) + 1];
+    for(index v = 0; v < n; ++v) ++members_begin[parent[v] + 1];
     std::partial_sum(members_begin.begin(), members_begin.end(), members_begin.begin());
     members.resize(n);
     {
       std::vector<index> fill(members_begin.begin(), members_begin.end() - 1);
-      for(index v = 0; v < n; ++v) members[fill[find(v)]++] = v;
+      for(index v = 0; v < n; ++v) members[fill[parent[v]]++] = v;
     }
-    auto is_main = [&](index v) {
-      const index r = find(v);
-      return main_of[std::size_t(labels[v])] == r;
-    };
+    auto is_main = [&](index v) { return main_of[std::size_t(labels[v])] == parent[v]; };
     votes.assign(main_of.size(), 0);
     std::vector<std::pair<index, Label> > decisions;
     for(index r = 0; r < n; ++r) {
@@ -173,20 +181,85 @@ std::size_t make_labels_connected(const Adjacency& g, std::vector<Label>& labels
         labels[members[i]] = d.second;
         ++moved;
       }
+    // When every stray piece went to a main part it touches, each label is
+    // its main part and pieces that touch it: connected, no pass to check it.
+    if(decisions.size() == strays) return moved;
   }
 }
 
+/// The vertices' positions in the sweep order of `g` (by increasing `f`,
+/// ties by index, when the builder recorded no order): the rank that breaks
+/// ties in `make_labels_connected`, independent of the numbering.
+inline std::vector<Mesh_arrays::index> vertex_ranks(const std::vector<double>& f, const Region_graph& g)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<index> order;
+  if(g.order.size() == g.owner.size())
+    order.assign(g.order.begin(), g.order.end());
+  else {
+    order.resize(g.owner.size());
+    std::iota(order.begin(), order.end(), index(0));
+    std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] < f[y] : x < y; });
+  }
+  std::vector<index> rank(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
+  return rank;
+}
+
+/// The faces of `tm` ranked by the ranks of their vertices, highest first
+/// (two faces of a valid mesh never share all three vertices).
+template <class TriangleMesh, class VertexIndexMap, class FaceIndexMap>
+std::vector<Mesh_arrays::index> face_ranks(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexMap fim,
+                                           const std::vector<Mesh_arrays::index>& vertex_rank)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<std::array<index, 3> > key(num_faces(tm), std::array<index, 3>{{-1, -1, -1}});
+  for(auto f : faces(tm)) {
+    std::array<index, 3>& k = key[std::size_t(get(fim, f))];
+    int i = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      if(i < 3) k[i++] = vertex_rank[std::size_t(get(vim, v))];
+    std::sort(k.begin(), k.end(), std::greater<index>());
+  }
+  // Why buckets: sorted through their keys (a comparison that reads them at
+  // random), the faces were the largest part of the clean-up on 1M faces.
+  // A counting sort by the highest vertex rank orders them, then the few
+  // faces of each bucket are sorted by the whole key (the keys are distinct:
+  // the same order).
+  std::vector<index> begin(vertex_rank.size() + 2, 0), order(key.size());
+  for(const auto& k : key) ++begin[std::size_t(k[0] + 2)]; // k[0] >= -1
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  for(std::size_t x = 0; x < key.size(); ++x) order[std::size_t(begin[std::size_t(key[x][0] + 1)]++)] = index(x);
+  for(std::size_t b = 0, first = 0; b + 1 < begin.size(); first = std::size_t(begin[b++])) {
+    const std::size_t last = std::size_t(begin[b]);
+    if(last - first > 1)
+      std::sort(order.begin() + std::ptrdiff_t(first), order.begin() + std::ptrdiff_t(last),
+                [&](index x, index y) { return key[x] < key[y]; });
+  }
+  std::vector<index> rank(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
+  return rank;
+}
+
 /// Makes the vertex set of every node of `g` edge-connected
-/// (`make_labels_connected` on the owners), then rebuilds each node's vertex
+/// (`make_labels_connected` on the owners, ties by `rank`, see `vertex_ranks`), then rebuilds each node's vertex
 /// list (in sweep order), function range and point sum.  Returns the number
 /// of vertices that changed node.
-inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vector<double>& f, Region_graph& g)
+inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank,
+                                           const std::vector<double>& f, Region_graph& g)
 {
-  std::size_t moved = make_labels_connected(vertex_adjacency(a), g.owner);
+  std::size_t moved = make_labels_connected(vertex_adjacency(a), rank, g.owner);
   if(moved == 0) return 0;
   // A node that owns no vertex (a hole's boundary node, or one emptied here)
   // keeps the value range and point its builder gave it.
-  const std::vector<Region_node> before = g.nodes;
+  struct Kept
+  {
+    double f_min, f_max;
+    Vec3 sum;
+  };
+  std::vector<Kept> before;
+  before.reserve(g.nodes.size());
+  for(const Region_node& d : g.nodes) before.push_back({d.f_min, d.f_max, d.sum});
   for(Region_node& d : g.nodes) {
     d.vertices.clear();
     d.f_min = std::numeric_limits<double>::infinity(), d.f_max = -std::numeric_limits<double>::infinity();
