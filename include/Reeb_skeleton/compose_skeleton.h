@@ -130,7 +130,7 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
                                          const MappingPolicy& mapping, const GraphBuilder& builder,
                                          const Refinement& refinement, const Distance& distance,
                                          const NamedParameters& np, Stage_timer& timer,
-                                         Skeleton_result<TriangleMesh>& r)
+                                         Skeleton_result<TriangleMesh>& r, bool merge_by_default = true)
 {
   r.vertex_index_map = CGAL::get_initialized_vertex_index_map(mesh.mesh());
   r.face_index_map = CGAL::get_initialized_face_index_map(mesh.mesh());
@@ -176,7 +176,8 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
     connect_region_vertices(mesh.arrays(), vertex_rank, m.function, g);
   }
   // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).
-  const bool merge = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), true);
+  const bool merge =
+    parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), merge_by_default);
   if(merge) merge_result_parts(mesh.arrays(), g, r, np);
   else if(has_parameter<NamedParameters, internal_np::minimum_part_area_t>() ||
           has_parameter<NamedParameters, internal_np::merge_rule_t>() ||

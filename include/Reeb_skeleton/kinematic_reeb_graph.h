@@ -290,7 +290,7 @@ Skeleton_result<TriangleMesh> kinematic_reeb_graph(const TriangleMesh& tm,
           internal::with_boundary_refinement(np, [&](const auto& rp) {
             if constexpr(internal::has_parameter<NamedParameters, internal_np::distance_policy_t>()) {
               internal::with_distance(mesh, np, [&](const auto& d) {
-                internal::compose_on(mesh, fp, mp, gb, rp, d, np, timer, r);
+                internal::compose_on(mesh, fp, mp, gb, rp, d, np, timer, r, false);
                 return 0;
               });
             } else {
@@ -298,7 +298,9 @@ Skeleton_result<TriangleMesh> kinematic_reeb_graph(const TriangleMesh& tm,
               timer.done("eigenpairs");
               const internal::Checked_distance<Diffusion_distance<TriangleMesh> > d{
                 diffusion, std::size_t(mesh.number_of_vertices())};
-              internal::compose_on(mesh, fp, mp, gb, rp, d, np, timer, r);
+              // The merge of parts was measured on the other methods only, and the
+              // sequence's frames do not run it: off unless merge_parts(true).
+              internal::compose_on(mesh, fp, mp, gb, rp, d, np, timer, r, false);
             }
             return 0;
           });
