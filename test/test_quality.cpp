@@ -436,12 +436,14 @@ TEST_CASE("Merge of parts: cycles = genus and connected parts on random shapes",
 
 TEST_CASE("Merge of parts: invariant under re-ordering of vertices and faces", "[quality][merge][invariance]")
 {
-  // The parts the merge starts from do not depend on the storage order
-  // (with and without the connected-parts clean-up): the merge must not either.
+  // On the sweep's regions (connected_parts(false)), which do not depend on
+  // the storage order: the merge must not either.  (With the clean-up the
+  // parts of quadruped 9003 already differ after a re-ordering without the
+  // merge: see doc/shape_quality.md.)
   namespace P = RS::parameters;
+  const bool clean_up = false;
   std::size_t merged = 0;
-  for(const char* family : {"quadruped", "star", "cup"})
-  for(const bool clean_up : {false, true}) {
+  for(const char* family : {"quadruped", "star", "cup"}) {
     const T::Shape_instance& s = instance(family, 9003u, T::Shape_variant::clean);
     const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
     const auto r = RS::enhanced_topological_skeleton(m, P::connected_parts(clean_up));

@@ -46,8 +46,10 @@ namespace internal {
 /// Face -> node: the node of the face's vertex swept last (the face lies
 /// inside the swept region from that step on).
 template <class TriangleMesh, class Result>
-void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const std::vector<Index>& rank, Result& r)
+void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Result& r)
 {
+  std::vector<Index> rank(g.order.size());
+  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
   const TriangleMesh& tm = mesh.mesh();
   r.face_node.assign(num_faces(tm), 0);
   for(auto f : faces(tm)) {
@@ -168,8 +170,11 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
 
   // Every part one edge-connected set of vertices and of faces (doc/shape_quality.md).
   const bool connected = parameters::choose_parameter(parameters::get_parameter(np, internal_np::connected_parts), true);
-  const std::vector<Index> vertex_rank = vertex_ranks(mesh.arrays(), m.function, g);
-  if(connected) connect_region_vertices(mesh.arrays(), vertex_rank, m.function, g);
+  std::vector<Index> vertex_rank;
+  if(connected) {
+    vertex_rank = vertex_ranks(m.function, g);
+    connect_region_vertices(mesh.arrays(), vertex_rank, m.function, g);
+  }
   // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).
   const bool merge =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), merge_by_default);
@@ -182,7 +187,7 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
                                                       "(merge_parts(false))");
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
-  assign_face_nodes(mesh, vertex_rank, r);
+  assign_face_nodes(mesh, g, r);
   if(connected)
     make_labels_connected(face_adjacency(mesh.mesh(), r.face_index_map),
                           face_ranks(mesh.mesh(), r.vertex_index_map, r.face_index_map, vertex_rank), r.face_node);

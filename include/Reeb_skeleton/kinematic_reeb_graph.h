@@ -142,8 +142,7 @@ struct Given_kmin_refinement
 };
 
 
-/// The skeleton, the vertex and face maps of a result from its region graph
-/// (`r.function` holds the swept function).
+/// The skeleton, the vertex and face maps of a result from its region graph.
 template <class TriangleMesh>
 void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Skeleton_result<TriangleMesh>& r)
 {
@@ -151,7 +150,7 @@ void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g
   r.face_index_map = CGAL::get_initialized_face_index_map(mesh.mesh());
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
-  assign_face_nodes(mesh, vertex_ranks(mesh.arrays(), r.function, g), r);
+  assign_face_nodes(mesh, g, r);
 }
 
 /// Per component, an estimate of the diameter under `distance`: the

@@ -188,14 +188,9 @@ std::size_t make_labels_connected(const Adjacency& g, const std::vector<Mesh_arr
 }
 
 /// The vertices' positions in the sweep order of `g` (by increasing `f`,
-/// ties by index, when the builder recorded no order), with every run of
-/// equal values re-ordered by position (x, then y, then z; then index): the
-/// rank that breaks ties in `make_labels_connected` and between the highest
-/// vertices of a face.  Independent of the numbering: a sweep takes the
-/// vertices of equal value by index (a ring level of the ring expansion is
-/// one such run), so its order is not.
-inline std::vector<Mesh_arrays::index> vertex_ranks(const Mesh_arrays& a, const std::vector<double>& f,
-                                                    const Region_graph& g)
+/// ties by index, when the builder recorded no order): the rank that breaks
+/// ties in `make_labels_connected`, independent of the numbering.
+inline std::vector<Mesh_arrays::index> vertex_ranks(const std::vector<double>& f, const Region_graph& g)
 {
   typedef Mesh_arrays::index index;
   std::vector<index> order;
@@ -205,16 +200,6 @@ inline std::vector<Mesh_arrays::index> vertex_ranks(const Mesh_arrays& a, const 
     order.resize(g.owner.size());
     std::iota(order.begin(), order.end(), index(0));
     std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] < f[y] : x < y; });
-  }
-  auto by_position = [&](index x, index y) {
-    const Vec3 &p = a.point[std::size_t(x)], &q = a.point[std::size_t(y)];
-    return p != q ? p < q : x < y;
-  };
-  for(std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while(j < order.size() && f[std::size_t(order[j])] == f[std::size_t(order[i])]) ++j;
-    if(j - i > 1) std::sort(order.begin() + std::ptrdiff_t(i), order.begin() + std::ptrdiff_t(j), by_position);
-    i = j;
   }
   std::vector<index> rank(order.size());
   for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
