@@ -225,7 +225,8 @@ TEST_CASE("Parts: every part is one edge-connected set of faces, for every graph
 
       // The sweep's regions as they are stay available; on noise they are not connected.
       if(v == T::Shape_variant::noise_0_5) {
-        const auto raw = RS::enhanced_topological_skeleton(m, RS::parameters::connected_parts(false));
+        const auto raw =
+          RS::enhanced_topological_skeleton(m, RS::parameters::connected_parts(false).merge_parts(false));
         CHECK(T::part_connectivity(s.soup, raw.face_node).split_labels > 0);
       }
     }
