@@ -303,6 +303,13 @@ TEMPLATE_TEST_CASE("read_mesh keeps the file order of vertices and faces", "[io]
                                        "property double y\nproperty double z\nelement face 4\n"
                                        "property list uchar uint vertex_indices\nend_header\n" +
                                        std::string(tet_vertices) + tet_faces));
+  // An element without properties holds no bytes: its count of 2^62 was once
+  // a loop of 2^62 empty reads (a hang the fuzzer found).  Float lists too.
+  paths.push_back(tmp.write("tet_empty_element.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
+                                                     "property double y\nproperty double z\n"
+                                                     "element nothing 4611686018427387904\nelement face 4\n"
+                                                     "property list float float vertex_indices\nend_header\n" +
+                                                     std::string(tet_vertices) + tet_faces));
   paths.push_back(tmp.write("tet_le.ply", binary_ply_tet(false)));
   paths.push_back(tmp.write("tet_be.ply", binary_ply_tet(true)));
   paths.push_back(tmp.write("tet_binary.stl", binary_stl(tet_facets())));
@@ -488,6 +495,18 @@ TEMPLATE_TEST_CASE("read_mesh names what is wrong with a file", "[io][read][erro
                                                     "property list uchar int vertex_indices\nend_header\n"
                                                     "0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n")) ==
           Input_problem::unreadable_file);
+    // Float counts and indices beyond every integer type (found by the fuzzer:
+    // their conversion was undefined).
+    const std::string ply_triangle = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                     "property float z\n";
+    const std::string float_face = "element face 1\nproperty list float float vertex_indices\nend_header\n"
+                                   "0 0 0\n1 0 0\n0 1 0\n";
+    CHECK(problem_of<TestType>(tmp.write("float_count.ply", ply_triangle + float_face + "7e22 0 1 2\n"), &msg) ==
+          Input_problem::unreadable_file);
+    CHECK_THAT(msg, Catch::Matchers::Contains("announces 7e+22 values"));
+    CHECK(problem_of<TestType>(tmp.write("float_index.ply", ply_triangle + float_face + "3 0 1 1e30\n"), &msg) ==
+          Input_problem::unreadable_file);
+    CHECK_THAT(msg, Catch::Matchers::Contains("face 0 has an invalid vertex index 1e+30"));
   }
 
   SECTION("no face")

@@ -14,6 +14,7 @@
 #ifndef REEB_SKELETON_IO_INTERNAL_READ_PLY_SOUP_H
 #define REEB_SKELETON_IO_INTERNAL_READ_PLY_SOUP_H
 
+#include <Reeb_skeleton/IO/internal/format_number.h>
 #include <Reeb_skeleton/exceptions.h>
 
 #include <charconv>
@@ -261,6 +262,10 @@ void read_PLY_soup(const std::string& data, const std::string& path,
       ply_fail(path, "the PLY vertex element lacks an x, y or z property");
     if((is_face || is_strip) && iindices < 0)
       ply_fail(path, "the PLY " + e.name + " element has no vertex_indices list");
+    // An element without properties holds no bytes, whatever its count: a
+    // count of 2^62 must not become a loop of 2^62 empty reads.
+    if(e.properties.empty())
+      continue;
 
     // A file cannot hold more items than it has bytes left.
     std::size_t item_bytes = 0;
@@ -275,14 +280,15 @@ void read_PLY_soup(const std::string& data, const std::string& path,
       polygons.reserve(polygons.size() + e.count);
 
     for(std::size_t i = 0; i < e.count; ++i) {
-      const std::string item = e.name + " " + std::to_string(i);
+      // Named only when a message needs it (a string per item costs more than the item).
+      auto item_name = [&e, i] { return e.name + " " + std::to_string(i); };
       double c[3] = {0, 0, 0};
       for(std::size_t k = 0; k < e.properties.size(); ++k) {
         const Ply_property& p = e.properties[k];
         double v = 0;
         if(!p.is_list) {
           if(!in.read(p.type, v))
-            ply_fail(path, "cannot read property '" + p.name + "' of " + item + " of " +
+            ply_fail(path, "cannot read property '" + p.name + "' of " + item_name() + " of " +
                            std::to_string(e.count) + (in.bytes_left() == 0 ? " (truncated file)" : ""));
           if(int(k) == ix) c[0] = v;
           if(int(k) == iy) c[1] = v;
@@ -291,12 +297,13 @@ void read_PLY_soup(const std::string& data, const std::string& path,
         }
         double n = 0;
         if(!in.read(p.count_type, n))
-          ply_fail(path, "cannot read the length of list '" + p.name + "' of " + item +
+          ply_fail(path, "cannot read the length of list '" + p.name + "' of " + item_name() +
                          (in.bytes_left() == 0 ? " (truncated file)" : ""));
         if(!(n >= 0) || n != std::floor(n))
-          ply_fail(path, "list '" + p.name + "' of " + item + " has an invalid length " + std::to_string(n));
+          ply_fail(path, "list '" + p.name + "' of " + item_name() + " has an invalid length " + format_double(n));
+        // Compared as doubles: a float count may exceed every integer type.
         if(n > double((in.bytes_left() + 1) / min_bytes(p.type)))
-          ply_fail(path, "list '" + p.name + "' of " + item + " announces " + std::to_string((long long)(n)) +
+          ply_fail(path, "list '" + p.name + "' of " + item_name() + " announces " + format_double(n) +
                          " values but only " + std::to_string(in.bytes_left()) +
                          " bytes remain (truncated or corrupt file)");
         const bool keep = int(k) == iindices && (is_face || is_strip);
@@ -304,7 +311,7 @@ void read_PLY_soup(const std::string& data, const std::string& path,
           list.clear();
         for(std::size_t j = 0; j < std::size_t(n); ++j) {
           if(!in.read(p.type, v))
-            ply_fail(path, "cannot read value " + std::to_string(j) + " of list '" + p.name + "' of " + item +
+            ply_fail(path, "cannot read value " + std::to_string(j) + " of list '" + p.name + "' of " + item_name() +
                            (in.bytes_left() == 0 ? " (truncated file)" : ""));
           if(keep)
             list.push_back(v);
@@ -316,9 +323,13 @@ void read_PLY_soup(const std::string& data, const std::string& path,
       }
       if(!is_face && !is_strip)
         continue;
+      // Indices of float type may be fractional or beyond every size_t (the
+      // conversion would be undefined); the range check against the vertex
+      // count comes later, on the soup.
+      constexpr double largest_index = 9007199254740992.0; // 2^53: every integer below is exact
       for(double v : list)
-        if(v != std::floor(v) || v < (is_strip ? -1 : 0))
-          ply_fail(path, item + " has an invalid vertex index " + std::to_string(v));
+        if(v != std::floor(v) || v < (is_strip ? -1 : 0) || v >= largest_index)
+          ply_fail(path, item_name() + " has an invalid vertex index " + format_double(v));
       if(is_face) {
         polygons.emplace_back();
         for(double v : list)
