@@ -375,6 +375,23 @@ struct Out_of_range_features
   }
 };
 
+// The package's dual Reeb graph builder, with its sweep order cleared (the
+// chain completes it) or broken (the chain refuses it).
+struct Order_breaking_builder
+{
+  int fault; // 0: no order recorded, 1: a vertex missing, 2: a vertex twice
+  template <class TM>
+  RS::Region_graph operator()(const RS::Indexed_mesh<TM>& mesh, const RS::Mapping& m,
+                              const RS::Sweep_request& request) const
+  {
+    RS::Region_graph g = RS::Contour_graph()(mesh, m, request);
+    if(fault == 0) g.order.clear();
+    if(fault == 1) g.order.pop_back();
+    if(fault == 2) g.order[1] = g.order[0];
+    return g;
+  }
+};
+
 template <class F>
 RS::Input_problem problem_of(F&& f)
 {
@@ -424,6 +441,17 @@ TEST_CASE("a policy whose answer breaks its concept is reported, not followed", 
   CHECK(problem_of([&] {
           RS::enhanced_topological_skeleton(m, RS::parameters::feature_point_policy(Out_of_range_features()));
         }) == RS::Input_problem::invalid_parameter);
+  // Every stage after the sweep ranks the vertices by the builder's order: a
+  // builder that records none gets the sweep's own (f, then index; the star's
+  // function has no ties), and one that is not a permutation is refused.
+  const auto reference = RS::enhanced_topological_skeleton(m);
+  const auto completed = RS::enhanced_topological_skeleton(m, RS::parameters::graph_builder(Order_breaking_builder{0}));
+  CHECK(completed.vertex_node == reference.vertex_node);
+  CHECK(completed.face_node == reference.face_node);
+  for(int fault = 1; fault < 3; ++fault)
+    CHECK(problem_of([&] {
+            RS::enhanced_topological_skeleton(m, RS::parameters::graph_builder(Order_breaking_builder{fault}));
+          }) == RS::Input_problem::invalid_parameter);
 }
 
 TEST_CASE("a mesh beyond the range of 32-bit indices is rejected before any allocation", "[skeleton][guards]")

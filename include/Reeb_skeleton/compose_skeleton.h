@@ -25,7 +25,9 @@
 #include <Reeb_skeleton/internal/with_policies.h>
 #include <Reeb_skeleton/parameters.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <numeric>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -48,8 +50,7 @@ namespace internal {
 template <class TriangleMesh, class Result>
 void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Result& r)
 {
-  std::vector<Index> rank(g.order.size());
-  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
+  const std::vector<Index> rank = sweep_ranks(g);
   const TriangleMesh& tm = mesh.mesh();
   r.face_node.assign(num_faces(tm), 0);
   for(auto f : faces(tm)) {
@@ -60,6 +61,31 @@ void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_grap
     }
     r.face_node[get(r.face_index_map, f)] = r.vertex_node[last];
   }
+}
+
+/// The builder's sweep order, which every later stage reads, is a permutation
+/// of the vertices; a builder that records none gets the order by increasing
+/// function value, ties by index (what a sweep of `f` takes).
+inline void check_sweep_order(Region_graph& g, const std::vector<double>& f)
+{
+  const std::size_t n = g.owner.size();
+  if(g.order.empty()) {
+    g.order.resize(n);
+    std::iota(g.order.begin(), g.order.end(), Index(0));
+    std::sort(g.order.begin(), g.order.end(), [&f](Index x, Index y) { return f[x] != f[y] ? f[x] < f[y] : x < y; });
+    return;
+  }
+  std::vector<char> seen(n, 0);
+  bool permutation = g.order.size() == n;
+  for(std::size_t i = 0; permutation && i < n; ++i) {
+    const Index v = g.order[i];
+    permutation = v >= 0 && std::size_t(v) < n && !seen[std::size_t(v)];
+    if(permutation) seen[std::size_t(v)] = 1;
+  }
+  if(!permutation)
+    throw Bad_input(Input_problem::invalid_parameter, "the graph builder's sweep order (Region_graph::order, " +
+                                                        std::to_string(g.order.size()) + " entries) is not an order "
+                                                        "of the " + std::to_string(n) + " vertices");
 }
 
 /// Feature points are vertex indices of the mesh; duplicates are dropped
@@ -162,6 +188,7 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
     if(g.owner[v] < 0 || std::size_t(g.owner[v]) >= g.nodes.size())
       throw Bad_input(Input_problem::invalid_parameter,
                       "the graph builder left vertex " + std::to_string(v) + " without a node");
+  check_sweep_order(g, m.function);
   r.reeb_graph_nodes = g.nodes.size();
   timer.done("sweep");
 
@@ -172,7 +199,7 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   const bool connected = parameters::choose_parameter(parameters::get_parameter(np, internal_np::connected_parts), true);
   std::vector<Index> vertex_rank;
   if(connected) {
-    vertex_rank = vertex_ranks(m.function, g);
+    vertex_rank = sweep_ranks(g);
     connect_region_vertices(mesh.arrays(), vertex_rank, m.function, g);
   }
   // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).

@@ -187,25 +187,6 @@ std::size_t make_labels_connected(const Adjacency& g, const std::vector<Mesh_arr
   }
 }
 
-/// The vertices' positions in the sweep order of `g` (by increasing `f`,
-/// ties by index, when the builder recorded no order): the rank that breaks
-/// ties in `make_labels_connected`, independent of the numbering.
-inline std::vector<Mesh_arrays::index> vertex_ranks(const std::vector<double>& f, const Region_graph& g)
-{
-  typedef Mesh_arrays::index index;
-  std::vector<index> order;
-  if(g.order.size() == g.owner.size())
-    order.assign(g.order.begin(), g.order.end());
-  else {
-    order.resize(g.owner.size());
-    std::iota(order.begin(), order.end(), index(0));
-    std::sort(order.begin(), order.end(), [&](index x, index y) { return f[x] != f[y] ? f[x] < f[y] : x < y; });
-  }
-  std::vector<index> rank(order.size());
-  for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = index(i);
-  return rank;
-}
-
 /// The faces of `tm` ranked by the ranks of their vertices, highest first
 /// (two faces of a valid mesh never share all three vertices).
 template <class TriangleMesh, class VertexIndexMap, class FaceIndexMap>
@@ -242,7 +223,7 @@ std::vector<Mesh_arrays::index> face_ranks(const TriangleMesh& tm, VertexIndexMa
 }
 
 /// Makes the vertex set of every node of `g` edge-connected
-/// (`make_labels_connected` on the owners, ties by `rank`, see `vertex_ranks`), then rebuilds each node's vertex
+/// (`make_labels_connected` on the owners, ties by `rank`, see `sweep_ranks`), then rebuilds each node's vertex
 /// list (in sweep order), function range and point sum.  Returns the number
 /// of vertices that changed node.
 inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& rank,
@@ -265,9 +246,7 @@ inline std::size_t connect_region_vertices(const Mesh_arrays& a, const std::vect
     d.f_min = std::numeric_limits<double>::infinity(), d.f_max = -std::numeric_limits<double>::infinity();
     d.sum = {{0., 0., 0.}};
   }
-  const bool ordered = g.order.size() == g.owner.size();
-  for(std::size_t i = 0; i < g.owner.size(); ++i) {
-    const Index v = ordered ? g.order[i] : Index(i);
+  for(const Index v : g.order) { // a permutation of the vertices: sweep_ranks' precondition
     Region_node& d = g.nodes[std::size_t(g.owner[std::size_t(v)])];
     d.vertices.push_back(v);
     d.f_min = std::min(d.f_min, f[std::size_t(v)]), d.f_max = std::max(d.f_max, f[std::size_t(v)]);

@@ -72,6 +72,19 @@ struct Region_graph
 };
 
 /// \ingroup PkgReebSkeletonSweep
+/// Each vertex's position in `g.order`: the rank by which the stages after
+/// the sweep (face map, connected parts, merge, constrictions) break ties.
+/// \pre `g.order` is a permutation of the vertices (the composed chain
+/// checks a builder's answer, and completes an empty order, before any stage
+/// reads it).
+inline std::vector<Index> sweep_ranks(const Region_graph& g)
+{
+  std::vector<Index> rank(g.order.size());
+  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
+  return rank;
+}
+
+/// \ingroup PkgReebSkeletonSweep
 /// What a refinement asks of the sweep, and the sweep's progress report.
 struct Sweep_request
 {

@@ -184,8 +184,7 @@ inline std::vector<Index_constriction> refine_at_constrictions(const Mesh_arrays
 {
   typedef Mesh_arrays::index index;
   curves = concavity_curves(g, opt.cutoff);
-  std::vector<index> rank(a.number_of_real_vertices);
-  for(std::size_t i = 0; i < g.order.size(); ++i) rank[g.order[i]] = index(i);
+  const std::vector<index> rank = sweep_ranks(g);
 
   // Constrictions of each node, by increasing position in the node.
   std::vector<Index_constriction> all;
