@@ -39,6 +39,26 @@ enum class Extrema_rule {
   persistent
 };
 
+/// \ingroup PkgReebSkeletonFeaturePoints
+/// When an extremum of `fg1` and one of `fg2` are the two ends' view of the
+/// same feature (named parameter `extrema_crossing`, program option
+/// `--extrema-crossing`; doc/shape_quality.md).
+enum class Extrema_crossing {
+  /// Within the normalised geodesic distance `epsilon` of each other (SPEC
+  /// 1.2 as resolved: the candidates are the `e1` with an `e2` within
+  /// `epsilon`).
+  epsilon_ball,
+  /// Within `epsilon`, or each in the other's cap: the vertices that join the
+  /// extremum's component of the superlevel sets (sublevel for a minimum)
+  /// before it dies at its saddle, the part of the shape the extremum is the
+  /// extremity of (default).  On a protrusion whose end is wider than
+  /// `epsilon` times the diameter (a head, a mantle) the two ends of the
+  /// diameter reach it from opposite sides and its extrema of `fg1` and
+  /// `fg2` lie on opposite sides of its dome, farther apart than `epsilon`;
+  /// they are still both extremities of that protrusion.  No threshold.
+  epsilon_ball_or_cap
+};
+
 namespace internal {
 
 /// The default persistence threshold of `Extrema_rule::persistent`, as a
@@ -407,13 +427,125 @@ inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, 
   return e;
 }
 
+/// The caps of extrema of one function `f`, by priority floods that share
+/// their marks (`Extrema_crossing::epsilon_ball_or_cap`).
+class Extremum_caps
+{
+public:
+  typedef Mesh_arrays::index index;
+
+  Extremum_caps(const Mesh_arrays& a, const std::vector<double>& f)
+    : a_(a), f_(f), mark_(std::size_t(a.number_of_real_vertices), -1)
+  {}
+
+  /// The cap of the local extremum `v` of f (a vertex of an extremal
+  /// plateau): the vertices of the component of {g > g(s)} that holds v,
+  /// where g = f for a maximum, -f for a minimum, and s is the saddle where
+  /// the component of v's plateau meets an elder one (the elder rule of
+  /// `maximum_persistence`, ties by index); the whole connected component
+  /// for the highest maximum.  A priority flood from the plateau, earliest
+  /// vertex of the union-find's order first: it passes the saddle, then
+  /// climbs the elder's side until it meets a vertex earlier than the
+  /// plateau; the cap is what it flooded before the saddle.  O(c log c) for
+  /// a cap of c vertices.  Unordered.
+  std::vector<index> cap(index v)
+  {
+    typedef std::pair<double, index> Entry; // (g, vertex)
+    ++flood_;
+    // The plateau of v: its connected vertices of equal value.
+    std::vector<index> flooded(1, v);
+    mark_[std::size_t(v)] = flood_;
+    double sign = 0.;
+    for(std::size_t i = 0; i < flooded.size(); ++i)
+      for(const index* h = a_.out_halfedges_begin(flooded[i]); h != a_.out_halfedges_end(flooded[i]); ++h) {
+        const index u = a_.target[*h];
+        if(a_.is_virtual(u)) continue;
+        if(f_[std::size_t(u)] == f_[std::size_t(v)]) {
+          if(mark_[std::size_t(u)] != flood_) mark_[std::size_t(u)] = flood_, flooded.push_back(u);
+        } else if(sign == 0.) {
+          sign = f_[std::size_t(u)] < f_[std::size_t(v)] ? 1. : -1.;
+        }
+      }
+    if(sign == 0.) return flooded; // a component of equal values
+    auto g = [&](index x) { return sign * f_[std::size_t(x)]; };
+    auto later = [](const Entry& x, const Entry& y) {
+      return x.first != y.first ? x.first < y.first : x.second > y.second;
+    };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+    const Entry first{g(v), *std::min_element(flooded.begin(), flooded.end())};
+    auto push_neighbours = [&](index x) {
+      for(const index* h = a_.out_halfedges_begin(x); h != a_.out_halfedges_end(x); ++h) {
+        const index u = a_.target[*h];
+        if(a_.is_virtual(u) || mark_[std::size_t(u)] == flood_) continue;
+        mark_[std::size_t(u)] = flood_;
+        queue.emplace(g(u), u);
+      }
+    };
+    const std::size_t plateau = flooded.size();
+    for(std::size_t i = 0; i < plateau; ++i) push_neighbours(flooded[i]);
+    Entry latest = first;
+    std::size_t before_saddle = flooded.size();
+    while(!queue.empty()) {
+      const Entry w = queue.top();
+      queue.pop();
+      if(later(first, w)) { // an elder: the plateau died at `latest`
+        flooded.resize(before_saddle);
+        return flooded;
+      }
+      if(later(w, latest)) latest = w, before_saddle = flooded.size();
+      flooded.push_back(w.second);
+      push_neighbours(w.second);
+    }
+    return flooded; // the highest point of its component
+  }
+
+private:
+  const Mesh_arrays& a_;
+  const std::vector<double>& f_;
+  std::vector<index> mark_;
+  index flood_ = -1;
+};
+
+/// The extrema `e1` of fg1 (not yet candidates: `crossed[i]` is 0) that an
+/// extremum `e2` of fg2 lies in the cap of, while e1 lies in e2's cap
+/// (`Extrema_crossing::epsilon_ball_or_cap`): both are extremities of the
+/// same part of the shape.  The caps are flooded only from the extrema left
+/// over by the epsilon test.
+inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, const std::vector<double>& fg1,
+                                                       const std::vector<double>& fg2,
+                                                       const std::vector<Mesh_arrays::index>& e1,
+                                                       const std::vector<Mesh_arrays::index>& e2,
+                                                       const std::vector<char>& crossed)
+{
+  typedef Mesh_arrays::index index;
+  const std::size_t n = std::size_t(a.number_of_real_vertices);
+  std::vector<char> in_e2(n, 0);
+  for(index v : e2) in_e2[std::size_t(v)] = 1;
+  Extremum_caps caps1(a, fg1), caps2(a, fg2);
+  std::vector<index> out;
+  for(std::size_t i = 0; i < e1.size(); ++i) {
+    if(crossed[i]) continue;
+    const std::vector<index> cap1 = caps1.cap(e1[i]);
+    bool both = false;
+    for(index w : cap1) {
+      if(!in_e2[std::size_t(w)]) continue;
+      for(index u : caps2.cap(w))
+        if(u == e1[i]) { both = true; break; }
+      if(both) break;
+    }
+    if(both) out.push_back(e1[i]);
+  }
+  return out;
+}
+
 /// SPEC section 1 steps 1-2 on indices.  `dist` is a `VertexDistancePolicy`.
 template <class Distance>
 Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
                                            Mesh_arrays::index nc, const Distance& dist,
                                            double epsilon, int diameter_iterations,
                                            Extrema_rule rule = Extrema_rule::persistent,
-                                           double persistence = -1.)
+                                           double persistence = -1.,
+                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
@@ -510,8 +642,13 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
   std::vector<double> to_e2;
   dist(e2, to_e2, radius);
   std::vector<index> candidates;
-  for(index v : e1)
-    if(to_e2[v] < epsilon * r.diameter[comp[v]]) candidates.push_back(v);
+  std::vector<char> crossed(e1.size(), 0);
+  for(std::size_t i = 0; i < e1.size(); ++i)
+    if(to_e2[e1[i]] < epsilon * r.diameter[comp[e1[i]]]) candidates.push_back(e1[i]), crossed[i] = 1;
+  if(crossing == Extrema_crossing::epsilon_ball_or_cap) {
+    const std::vector<index> more = crossed_by_caps(a, r.fg1, r.fg2, e1, e2, crossed);
+    candidates.insert(candidates.end(), more.begin(), more.end());
+  }
 
   // 3. Greedy acceptance by decreasing fg2, ties by index (SPEC resolution):
   //    a candidate is rejected when an accepted point lies within epsilon.
