@@ -19,8 +19,8 @@
 // them back instead of generating them (same seeds and variants);
 // `--generate-only` stops after generating (and dumping).  `--rules`: the
 // rules the two methods run with (default both, one row each): `defaults`
-// are the package's (persistent extrema, narrowing constrictions, scale-disc
-// Tailor regions, connected parts), `literal` the papers' (1-ring extrema,
+// are the package's (persistent extrema crossed within epsilon or by caps, narrowing constrictions, scale-disc
+// Tailor regions, connected parts), `literal` the papers' (1-ring extrema crossed within epsilon,
 // every strong concavity minimum, components of the largest Tailor angle
 // above the threshold, the sweep's regions as they are).
 //
@@ -133,6 +133,7 @@ Row measure(const T::Shape_instance& s, bool literal)
 
   Clock::time_point t = Clock::now();
   const auto r = literal ? RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                                  .extrema_crossing(RS::Extrema_crossing::epsilon_ball)
                                                                   .constriction_rule(RS::Constriction_rule::concavity)
                                                                   .connected_parts(false)
                                                                   .merge_parts(false))

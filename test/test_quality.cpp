@@ -153,6 +153,85 @@ TEST_CASE("Persistent extrema: the floods from each extremum and the union-find 
   CHECK(filtered > 0); // the thresholds dropped extrema: the comparison saw both answers
 }
 
+TEST_CASE("Crossed extrema: a blunt end wider than epsilon (an octopus' mantle) gets its feature point",
+          "[quality][crossing]")
+{
+  // The mantle is a dome of radius about 0.08 of the diameter; the two ends
+  // of the diameter (tentacle tips on opposite sides) reach it from opposite
+  // sides, and its extrema of fg1 and fg2 lie farther apart than epsilon.
+  // Each lies in the other's cap, which the default crossing accepts.
+  for(std::uint32_t seed : {9000u, 9001u, 9002u})
+    for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {
+      const T::Shape_instance& s = instance("octopus", seed, variant);
+      const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+      const auto r = RS::enhanced_topological_skeleton(m, RS::parameters::refine_constrictions(false));
+      const T::Tip_score t = T::score_tips(s, positions(m, r.feature_points));
+      INFO("octopus seed " << seed << " " << T::to_string(variant));
+      CHECK(t.points == s.truth.tips.size());
+      CHECK(t.matched == s.truth.tips.size());
+      // Within epsilon only (SPEC 1.2 as resolved), the mantle is lost.
+      std::vector<Mesh::Vertex_index> ball;
+      RS::crossed_extrema_feature_points(m, std::back_inserter(ball),
+                                         RS::parameters::extrema_crossing(RS::Extrema_crossing::epsilon_ball));
+      CHECK(T::score_tips(s, positions(m, ball)).matched < s.truth.tips.size());
+    }
+}
+
+TEST_CASE("Crossed extrema: the cap of an extremum is its component above the saddle of the union-find",
+          "[quality][crossing]")
+{
+  // Independent of the floods: the persistence p of each extremum v by the
+  // union-find over all vertices gives its saddle's value g(v) - p; the cap
+  // is then the component of {g > g(v) - p} that holds v, by a plain search
+  // (the whole mesh for the highest maximum).  Unrounded distances: no ties.
+  std::size_t compared = 0, partial = 0;
+  for(const char* family : {"star", "torus"})
+    for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {
+      const Mesh m = T::soup_to_mesh<Mesh>(instance(family, 9000u, variant).soup);
+      const RS::Mesh_arrays a = RS::make_mesh_arrays(m);
+      const RS::Index n = a.number_of_real_vertices;
+      std::vector<double> f;
+      RS::internal::edge_dijkstra(a, {RS::Index(n / 3)}, f);
+      f.resize(std::size_t(n));
+      const std::vector<RS::Index> order = RS::internal::decreasing_order(a, f);
+      const RS::internal::Renumbered_graph graph(a, order);
+      std::vector<RS::Index> up_order(order.size()), down_order = RS::internal::reversed_order(f, order);
+      std::vector<double> g(order.size());
+      for(RS::Index i = 0; i < n; ++i) up_order[std::size_t(i)] = i, g[std::size_t(i)] = f[std::size_t(order[std::size_t(i)])];
+      const std::vector<double> up = RS::internal::maximum_persistence(graph, g, up_order);
+      for(RS::Index& v : down_order) v = graph.rank[std::size_t(v)];
+      for(double& x : g) x = -x;
+      const std::vector<double> down = RS::internal::maximum_persistence(graph, g, down_order);
+      RS::internal::Extremum_caps caps(a, f);
+      for(const RS::internal::Extremal_plateau& p : RS::internal::extremal_plateaus(a, f)) {
+        REQUIRE(p.members.size() == 1);
+        const RS::Index v = p.members[0];
+        const double sign = p.maximum ? 1. : -1.;
+        const double persistence = (p.maximum ? up : down)[std::size_t(graph.rank[std::size_t(v)])];
+        const double level = sign * f[std::size_t(v)] - persistence;
+        std::vector<char> seen(std::size_t(n), 0);
+        std::vector<RS::Index> expected(1, v);
+        seen[std::size_t(v)] = 1;
+        for(std::size_t i = 0; i < expected.size(); ++i)
+          for(const RS::Index* h = a.out_halfedges_begin(expected[i]); h != a.out_halfedges_end(expected[i]); ++h) {
+            const RS::Index u = a.target[*h];
+            if(a.is_virtual(u) || seen[std::size_t(u)] || !(sign * f[std::size_t(u)] > level)) continue;
+            seen[std::size_t(u)] = 1;
+            expected.push_back(u);
+          }
+        std::vector<RS::Index> cap = caps.cap(v);
+        std::sort(cap.begin(), cap.end());
+        std::sort(expected.begin(), expected.end());
+        INFO(family << " " << T::to_string(variant) << " extremum " << v << " persistence " << persistence);
+        CHECK(cap == expected);
+        ++compared;
+        partial += std::isfinite(persistence) && expected.size() > 1;
+      }
+    }
+  CHECK(partial > 4); // caps that end at a saddle, not only single vertices and whole meshes
+  CHECK(compared > partial);
+}
+
 TEST_CASE("Resampling: two resolutions give the same feature points and constrictions", "[quality][resampling]")
 {
   for(const char* family : {"hand", "quadruped", "necked_tube"})

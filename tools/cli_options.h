@@ -57,6 +57,7 @@ struct Options
   std::string function;         // --function: the mapping function, one value per vertex
   // The rules of issue 10 (doc/shape_quality.md); the paper's literal rules on request.
   std::string extrema = "persistent";          // crossed extrema: persistent | literal
+  std::string extrema_crossing = "cap";        // crossed extrema: cap | ball
   std::string constriction_rule = "narrowing"; // narrowing | concavity
   std::string region_rule = "discs";           // Tailor regions: discs | components
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
@@ -233,6 +234,10 @@ inline void add_options(CLI::App& app, Options& o)
                  "crossed extrema from: persistent (topological persistence >= 0.2 epsilon, default) | literal "
                  "(every 1-ring extremum, the paper's)")
     ->check(one_of({"persistent", "literal"}))->group(method);
+  app.add_option("--extrema-crossing", o.extrema_crossing,
+                 "crossed extrema pair when: cap (within epsilon, or each in the other's cap up to its saddle, "
+                 "default) | ball (within epsilon, SPEC 1.2)")
+    ->check(one_of({"cap", "ball"}))->group(method);
   app.add_option("--constriction-rule", o.constriction_rule,
                  "narrowing (narrower than both sides, deepest first, default) | concavity (every strong "
                  "concavity minimum, the paper's)")

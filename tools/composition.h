@@ -90,6 +90,7 @@ struct Composition
   std::optional<double> threshold;  ///< Tailor (none: default)
   std::size_t cutoff = 10;
   RS::Extrema_rule extrema = RS::Extrema_rule::persistent;               ///< crossed extrema
+  RS::Extrema_crossing crossing = RS::Extrema_crossing::epsilon_ball_or_cap; ///< crossed extrema
   RS::Constriction_rule constrictions = RS::Constriction_rule::narrowing; ///< refinement
   RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
   bool connected_parts = true;
@@ -131,7 +132,7 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
   const Composition r = c.resolved();
   auto with_features = [&](auto&& k) {
     if(r.features == "tailor") return k(RS::Curvature_region_features<>(r.radii, r.threshold, r.regions));
-    if(r.features == "crossed") return k(RS::Crossed_extrema_features(r.epsilon, 8, r.extrema));
+    if(r.features == "crossed") return k(RS::Crossed_extrema_features(r.epsilon, 8, r.extrema, -1., r.crossing));
     throw std::invalid_argument("unknown feature-point policy '" + r.features + "'");
   };
   return with_features([&](const auto& features) {

@@ -121,6 +121,7 @@ Composition composition_of(const Options& o)
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
   c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
+  c.crossing = o.extrema_crossing == "ball" ? RS::Extrema_crossing::epsilon_ball : RS::Extrema_crossing::epsilon_ball_or_cap;
   c.constrictions =
     o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
   c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
@@ -140,6 +141,7 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   if(c.features != "crossed") {
     note("--epsilon", "features " + c.features + " do not use it (crossed extrema do)");
     note("--extrema", "features " + c.features + " do not use it (crossed extrema do)");
+    note("--extrema-crossing", "features " + c.features + " do not use it (crossed extrema do)");
   }
   if(c.features != "tailor") {
     note("--radii", "features " + c.features + " do not use them (tailor does)");

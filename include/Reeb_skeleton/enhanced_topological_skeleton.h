@@ -78,6 +78,8 @@ enhanced_topological_skeleton(const TriangleMesh& tm, const NamedParameters& np 
                                "give the extrema rule to the feature-point policy");
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, extrema_persistence_t,
                                "give the persistence to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, extrema_crossing_t,
+                               "give the extrema crossing to the feature-point policy");
   static_assert(!internal::has_parameter<NamedParameters, internal_np::tailor_radii_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::curvature_threshold_t>(),
                 "tailor_radii and curvature_threshold are parameters of affine_invariant_skeleton(); "
@@ -87,7 +89,8 @@ enhanced_topological_skeleton(const TriangleMesh& tm, const NamedParameters& np 
       choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
       choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
       choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent),
-      choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
+      choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.),
+      choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap));
   };
   return internal::compose_method<Edge_dijkstra_distance>(tm, crossed, Contour_graph(), true, np);
 }

@@ -91,6 +91,7 @@
 #define REEB_SKELETON_QUALITY_PARAMETERS(X)                                      \
   X(extrema_rule_t, extrema_rule, extrema_rule)                                   \
   X(extrema_persistence_t, extrema_persistence, extrema_persistence)             \
+  X(extrema_crossing_t, extrema_crossing, extrema_crossing)                      \
   X(constriction_rule_t, constriction_rule, constriction_rule)                   \
   X(constriction_min_depth_t, constriction_min_depth, constriction_min_depth)    \
   X(constriction_min_prominence_t, constriction_min_prominence, constriction_min_prominence) \

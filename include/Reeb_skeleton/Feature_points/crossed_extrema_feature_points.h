@@ -750,7 +750,9 @@ inline void check_diameter_iterations(int iterations)
 /// `extrema_rule` (`Extrema_rule::persistent`, default, or `literal`, the
 /// paper's 1-ring extrema), `extrema_persistence` (the persistence a
 /// persistent extremum needs, in [0, 1], as a fraction of the largest
-/// distance; default 0.2 `epsilon`), `vertex_point_map`.
+/// distance; default 0.2 `epsilon`), `extrema_crossing`
+/// (`Extrema_crossing::epsilon_ball_or_cap`, default, or `epsilon_ball`, SPEC
+/// 1.2 as resolved), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
 OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIterator out,
@@ -762,6 +764,8 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const int iterations = choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8);
   const Extrema_rule rule = choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent);
   const double persistence = choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.);
+  const Extrema_crossing crossing =
+    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap);
   internal::check_epsilon(epsilon);
   internal::check_diameter_iterations(iterations);
   internal::check_persistence(persistence);
@@ -769,7 +773,7 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const Indexed_mesh<TriangleMesh> mesh(tm, np);
   const internal::Crossed_extrema r = internal::with_distance(mesh, np, [&](const auto& dist) {
     return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
-                                                dist, epsilon, iterations, rule, persistence);
+                                                dist, epsilon, iterations, rule, persistence, crossing);
   });
   for(auto v : r.points) *out++ = mesh.vertex(v);
   return out;

@@ -33,13 +33,15 @@ namespace Reeb_skeleton {
 /// from: `Extrema_rule::persistent` (default) keeps those of topological
 /// persistence at least `persistence` (a fraction of the largest distance;
 /// negative: 0.2 `epsilon`), `Extrema_rule::literal` every 1-ring extremum as
-/// in the paper (doc/shape_quality.md).
+/// in the paper; `crossing` when an extremum of each function makes a
+/// candidate (`Extrema_crossing`; doc/shape_quality.md).
 class Crossed_extrema_features
 {
 public:
   explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8,
-                                    Extrema_rule rule = Extrema_rule::persistent, double persistence = -1.)
-    : epsilon_(epsilon), iterations_(diameter_iterations), rule_(rule), persistence_(persistence)
+                                    Extrema_rule rule = Extrema_rule::persistent, double persistence = -1.,
+                                    Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
+    : epsilon_(epsilon), iterations_(diameter_iterations), rule_(rule), persistence_(persistence), crossing_(crossing)
   {
     internal::check_epsilon(epsilon);
     internal::check_diameter_iterations(diameter_iterations);
@@ -50,13 +52,14 @@ public:
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance& distance) const
   {
     return internal::crossed_extrema_on_indices(mesh.arrays(), mesh.components(), mesh.number_of_components(),
-                                                distance, epsilon_, iterations_, rule_, persistence_)
+                                                distance, epsilon_, iterations_, rule_, persistence_, crossing_)
       .points;
   }
 
   double epsilon() const { return epsilon_; }
   int diameter_iterations() const { return iterations_; }
   Extrema_rule extrema_rule() const { return rule_; }
+  Extrema_crossing extrema_crossing() const { return crossing_; }
   /// The persistence threshold in effect.
   double extrema_persistence() const
   {
@@ -68,6 +71,7 @@ private:
   int iterations_;
   Extrema_rule rule_;
   double persistence_;
+  Extrema_crossing crossing_;
 };
 
 /// \ingroup PkgReebSkeletonFeaturePoints
