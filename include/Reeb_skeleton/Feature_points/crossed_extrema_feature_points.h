@@ -335,54 +335,94 @@ inline std::vector<Mesh_arrays::index> members_on_first_peak(const Mesh_arrays& 
   return out;
 }
 
+/// A priority flood from an extremal plateau of f, earliest vertex of the
+/// union-find's order of `maximum_persistence` first (g = sign f
+/// decreasing, ties by increasing index): what the persistence test and the
+/// caps share.  `mark`: per real vertex, the last flood (`stamp`) that
+/// reached it.
+class Elder_flood
+{
+public:
+  typedef Mesh_arrays::index index;
+  typedef std::pair<double, index> Entry; // (g, vertex)
+
+  /// Whether x comes after y in the union-find's order.
+  struct Later
+  {
+    bool operator()(const Entry& x, const Entry& y) const
+    {
+      return x.first != y.first ? x.first < y.first : x.second > y.second;
+    }
+  };
+  static bool later(const Entry& x, const Entry& y) { return Later()(x, y); }
+
+  Elder_flood(const Mesh_arrays& a, const std::vector<double>& f, double sign, const std::vector<index>& plateau,
+              std::vector<index>& mark, index stamp)
+    : a_(a), f_(f), sign_(sign), mark_(mark), stamp_(stamp)
+  {
+    const index p0 = *std::min_element(plateau.begin(), plateau.end());
+    first_ = Entry{sign_ * f_[std::size_t(p0)], p0};
+    for(index v : plateau) mark_[std::size_t(v)] = stamp_;
+    for(index v : plateau) push_neighbours(v);
+  }
+
+  /// The plateau's lowest member p0, which carries its persistence.
+  const Entry& first() const { return first_; }
+  bool empty() const { return queue_.empty(); }
+  Entry pop()
+  {
+    const Entry w = queue_.top();
+    queue_.pop();
+    return w;
+  }
+  void push_neighbours(index v)
+  {
+    for(const index* h = a_.out_halfedges_begin(v); h != a_.out_halfedges_end(v); ++h) {
+      const index u = a_.target[*h];
+      if(a_.is_virtual(u) || mark_[std::size_t(u)] == stamp_) continue;
+      mark_[std::size_t(u)] = stamp_;
+      queue_.emplace(sign_ * f_[std::size_t(u)], u);
+    }
+  }
+
+private:
+  const Mesh_arrays& a_;
+  const std::vector<double>& f_;
+  double sign_;
+  std::vector<index>& mark_;
+  index stamp_;
+  Entry first_;
+  std::priority_queue<Entry, std::vector<Entry>, Later> queue_; // top: the earliest
+};
+
 /// Whether the persistence of the extremal plateau `p` of f (as a maximum
 /// of g = f, or of g = -f for a minimum), that of `maximum_persistence` at
-/// its lowest member p0, is at least `threshold` > 0.  A priority flood from
-/// the plateau, earliest vertex of the union-find's order first (g
-/// decreasing, ties by increasing index): p0's component dies at the latest
-/// vertex flooded before the first one earlier than p0 (the minimax path to
-/// an elder component), so the flood stops there, or as soon as it is
-/// `threshold` below p0 (the persistence can only grow), or when it has
-/// flooded the whole component (p0 is its highest point).  Floods at most
-/// `budget` vertices (less what it floods is taken from it); -1 when that is
-/// not enough.  `mark`: per real vertex, the last flood that reached it.
+/// its lowest member p0, is at least `threshold` > 0.  An `Elder_flood`
+/// from the plateau: p0's component dies at the latest vertex flooded before
+/// the first one earlier than p0 (the minimax path to an elder component),
+/// so the flood stops there, or as soon as it is `threshold` below p0 (the
+/// persistence can only grow), or when it has flooded the whole component
+/// (p0 is its highest point).  Floods at most `budget` vertices (less what
+/// it floods is taken from it); -1 when that is not enough.  `mark`: per
+/// real vertex, the last flood that reached it.
 inline int plateau_is_persistent(const Mesh_arrays& a, const std::vector<double>& f, const Extremal_plateau& p,
                                  double threshold, Mesh_arrays::index flood, std::vector<Mesh_arrays::index>& mark,
                                  std::size_t& budget)
 {
-  typedef Mesh_arrays::index index;
-  typedef std::pair<double, index> Entry; // (g, vertex)
-  const double sign = p.maximum ? 1. : -1.;
-  auto g = [&](index v) { return sign * f[std::size_t(v)]; };
-  // Top of the queue: the earliest in the union-find's order.
-  auto later = [](const Entry& x, const Entry& y) {
-    return x.first != y.first ? x.first < y.first : x.second > y.second;
-  };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
-  const index p0 = *std::min_element(p.members.begin(), p.members.end());
-  const Entry first{g(p0), p0};
-  for(index v : p.members) mark[std::size_t(v)] = flood;
-  auto push_neighbours = [&](index v) {
-    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
-      const index u = a.target[*h];
-      if(a.is_virtual(u) || mark[std::size_t(u)] == flood) continue;
-      mark[std::size_t(u)] = flood;
-      queue.emplace(g(u), u);
-    }
-  };
-  for(index v : p.members) push_neighbours(v);
+  typedef Elder_flood::Entry Entry;
+  Elder_flood queue(a, f, p.maximum ? 1. : -1., p.members, mark, flood);
+  const Entry first = queue.first();
   // The latest vertex flooded so far, where p0's component would die now
   // (the plateau's outside neighbours all come after the plateau).
   Entry latest = first;
   while(!queue.empty()) {
-    const Entry w = queue.top();
-    queue.pop();
-    if(later(first, w)) return first.first - latest.first >= threshold; // w is earlier than p0: p0 dies at latest
-    if(later(w, latest)) latest = w;
+    const Entry w = queue.pop();
+    if(Elder_flood::later(first, w)) return first.first - latest.first >= threshold; // w is earlier than p0: p0 dies at latest
+    if(Elder_flood::later(w, latest)) latest = w;
     if(first.first - latest.first >= threshold) return 1;
     if(budget == 0) return -1;
     --budget;
-    push_neighbours(w.second);
+    queue.push_neighbours(w.second);
   }
   return 1; // p0 is the highest point of its component: infinite persistence
 }
@@ -450,7 +490,6 @@ public:
   /// a cap of c vertices.  Unordered.
   std::vector<index> cap(index v)
   {
-    typedef std::pair<double, index> Entry; // (g, vertex)
     ++flood_;
     // The plateau of v: its connected vertices of equal value.
     std::vector<index> flooded(1, v);
@@ -467,34 +506,20 @@ public:
         }
       }
     if(sign == 0.) return flooded; // a component of equal values
-    auto g = [&](index x) { return sign * f_[std::size_t(x)]; };
-    auto later = [](const Entry& x, const Entry& y) {
-      return x.first != y.first ? x.first < y.first : x.second > y.second;
-    };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
-    const Entry first{g(v), *std::min_element(flooded.begin(), flooded.end())};
-    auto push_neighbours = [&](index x) {
-      for(const index* h = a_.out_halfedges_begin(x); h != a_.out_halfedges_end(x); ++h) {
-        const index u = a_.target[*h];
-        if(a_.is_virtual(u) || mark_[std::size_t(u)] == flood_) continue;
-        mark_[std::size_t(u)] = flood_;
-        queue.emplace(g(u), u);
-      }
-    };
-    const std::size_t plateau = flooded.size();
-    for(std::size_t i = 0; i < plateau; ++i) push_neighbours(flooded[i]);
+    typedef Elder_flood::Entry Entry;
+    Elder_flood queue(a_, f_, sign, flooded, mark_, flood_);
+    const Entry first = queue.first();
     Entry latest = first;
     std::size_t before_saddle = flooded.size();
     while(!queue.empty()) {
-      const Entry w = queue.top();
-      queue.pop();
-      if(later(first, w)) { // an elder: the plateau died at `latest`
+      const Entry w = queue.pop();
+      if(Elder_flood::later(first, w)) { // an elder: the plateau died at `latest`
         flooded.resize(before_saddle);
         return flooded;
       }
-      if(later(w, latest)) latest = w, before_saddle = flooded.size();
+      if(Elder_flood::later(w, latest)) latest = w, before_saddle = flooded.size();
       flooded.push_back(w.second);
-      push_neighbours(w.second);
+      queue.push_neighbours(w.second);
     }
     return flooded; // the highest point of its component
   }
