@@ -17,6 +17,9 @@
 #include <cstdlib>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_segmentation_metrics {
+
 namespace {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -222,3 +225,5 @@ TEST_CASE("label vectors must hold one label per face", "[segmentation_metrics]"
   CHECK(RS::cut_discrepancy(m, s1, s2, RS::parameters::vertex_point_map(scaled)) ==
         Approx(RS::cut_discrepancy(m, s1, s2)));
 }
+
+} // namespace test_segmentation_metrics

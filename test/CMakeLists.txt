@@ -1,69 +1,74 @@
-# Catch2 tests, grouped into few translation units: a TU that includes CGAL's
-# mesh, BGL and heat-method headers costs ~40 s of CPU and ~1.5 GB of memory.
+# Catch2 tests: a TU that includes CGAL's mesh, BGL and heat-method headers
+# costs ~40 s of CPU and ~1.5 GB of memory.
 find_package(Catch2 2 REQUIRED)
 
-function(reeb_skeleton_add_test name)
-  add_executable(${name} ${ARGN})
+# The test files are grouped into a few programs, and each group is compiled
+# as one translation unit (CMake's unity build): every file instantiates the
+# same pipeline, distances and mesh types again.  Measured with GCC 12 at -O1:
+# test_skeleton, test_constrictions and test_affine_invariant cost 158 s of
+# CPU apart and 88 s together.  Each file keeps its own CTest entry (Catch's
+# file-name tags, `-#`) and its helpers in a namespace named after it.
+# -DREEB_SKELETON_UNITY_TESTS=OFF compiles the files one by one (faster
+# rebuilds while editing one of them).
+option(REEB_SKELETON_UNITY_TESTS "Compile each group of test files as one translation unit" ON)
+# stem -> program, for test/support/mutation_check.py
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_programs.txt "")
+
+function(reeb_skeleton_add_test_group name)
+  set(sources)
+  foreach(source ${ARGN})
+    get_filename_component(path ${source} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    list(APPEND sources ${path})
+  endforeach()
+  add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE Reeb_skeleton::IO Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   reeb_skeleton_check_target(${name})
   target_compile_definitions(${name} PRIVATE
     REEB_SKELETON_DATA_DIR="${REEB_SKELETON_DATA_DIR}"
     REEB_SKELETON_SHARED_DIR="${REEB_SKELETON_SHARED_DIR}")
-  # Test cases tagged [shared] read ../shared/data: they run as their own
-  # CTest entry, skipped when the collection is absent (run_shared.sh).
-  set(uses_shared FALSE)
-  foreach(source ${ARGN})
-    get_filename_component(path ${source} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+  if(REEB_SKELETON_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+  foreach(path ${sources})
+    get_filename_component(stem ${path} NAME_WE)
+    file(APPEND ${CMAKE_CURRENT_BINARY_DIR}/test_programs.txt "${stem} ${name}\n")
+    # Test cases tagged [shared] read ../shared/data: they run as their own
+    # CTest entry, skipped when the collection is absent (run_shared.sh).
+    # -w NoTests: an entry whose filter matches no case fails.
     file(READ ${path} text)
     string(FIND "${text}" "[shared]" at)
     if(NOT at EQUAL -1)
-      set(uses_shared TRUE)
+      add_test(NAME ${stem} COMMAND ${name} -w NoTests "-#" "[#${stem}]~[shared]")
+      add_test(NAME ${stem}_shared COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/run_shared.sh
+                                           ${REEB_SKELETON_SHARED_DIR} $<TARGET_FILE:${name}> -w NoTests "-#" "[#${stem}][shared]")
+      set_tests_properties(${stem}_shared PROPERTIES SKIP_RETURN_CODE 77)
+    else()
+      add_test(NAME ${stem} COMMAND ${name} -w NoTests "-#" "[#${stem}]")
     endif()
   endforeach()
-  if(uses_shared)
-    add_test(NAME ${name} COMMAND ${name} "~[shared]")
-    add_test(NAME ${name}_shared COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/run_shared.sh
-                                         ${REEB_SKELETON_SHARED_DIR} $<TARGET_FILE:${name}>)
-    set_tests_properties(${name}_shared PROPERTIES SKIP_RETURN_CODE 77)
-  else()
-    add_test(NAME ${name} COMMAND ${name})
-  endif()
 endfunction()
 
-# One line per translation unit.
-reeb_skeleton_add_test(test_sweep test_sweep.cpp)
-reeb_skeleton_add_test(test_filters test_filters.cpp)
-reeb_skeleton_add_test(test_io test_io.cpp)
-reeb_skeleton_add_test(test_procedural_shapes test_procedural_shapes.cpp)
-reeb_skeleton_add_test(test_distances test_distances.cpp)
-reeb_skeleton_add_test(test_curvature test_curvature.cpp)
-reeb_skeleton_add_test(test_skeleton test_skeleton.cpp)
-reeb_skeleton_add_test(test_constrictions test_constrictions.cpp)
-reeb_skeleton_add_test(test_affine_invariant test_affine_invariant.cpp)
-reeb_skeleton_add_test(test_fs_metric test_fs_metric.cpp)
-reeb_skeleton_add_test(test_features test_features.cpp)
-reeb_skeleton_add_test(test_quality test_quality.cpp)
+# One line per program.  test_sweep stands alone: it turns on the sweep
+# engine's invariant checks (a macro before its includes), which must not
+# reach the other files' copies of the engine.
+reeb_skeleton_add_test_group(test_sweep_program test_sweep.cpp)
+reeb_skeleton_add_test_group(test_geometry test_filters.cpp test_io.cpp test_procedural_shapes.cpp
+                                           test_distances.cpp test_curvature.cpp)
+reeb_skeleton_add_test_group(test_pipeline test_skeleton.cpp test_constrictions.cpp test_affine_invariant.cpp
+                                           test_quality.cpp)
+reeb_skeleton_add_test_group(test_feature_methods test_fs_metric.cpp test_features.cpp)
+reeb_skeleton_add_test_group(test_spectral_methods test_spectral.cpp test_kinematic.cpp)
 # The Princeton measures are benchmark code (benchmark/segmentation_metrics.h).
-reeb_skeleton_add_test(test_segmentation_metrics ${PROJECT_SOURCE_DIR}/benchmark/test_segmentation_metrics.cpp)
-target_include_directories(test_segmentation_metrics PRIVATE ${PROJECT_SOURCE_DIR}/benchmark)
-reeb_skeleton_add_test(test_spectral test_spectral.cpp)
-reeb_skeleton_add_test(test_kinematic test_kinematic.cpp)
+reeb_skeleton_add_test_group(test_segmentation_metrics_program ${PROJECT_SOURCE_DIR}/benchmark/test_segmentation_metrics.cpp)
+target_include_directories(test_segmentation_metrics_program PRIVATE ${PROJECT_SOURCE_DIR}/benchmark)
 if(TARGET reeb_skeleton)
-  reeb_skeleton_add_test(test_cli test_cli.cpp)
-  target_compile_definitions(test_cli PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
-  target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
-  add_dependencies(test_cli reeb_skeleton)
-  # The corpus of unusual inputs and option values (issue 9), through the program.
-  reeb_skeleton_add_test(test_corpus test_corpus.cpp)
-  target_compile_definitions(test_corpus PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
-  target_link_libraries(test_corpus PRIVATE nlohmann_json::nlohmann_json)
-  add_dependencies(test_corpus reeb_skeleton)
-  # Random surfaces, functions and options through every composition of the program.
-  reeb_skeleton_add_test(test_stress test_stress.cpp)
-  target_compile_definitions(test_stress PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
-  target_link_libraries(test_stress PRIVATE nlohmann_json::nlohmann_json)
-  add_dependencies(test_stress reeb_skeleton)
+  # Through the program: its options and outputs, the corpus of unusual
+  # inputs (issue 9), random surfaces and options through every composition.
+  reeb_skeleton_add_test_group(test_program test_cli.cpp test_corpus.cpp test_stress.cpp)
+  target_compile_definitions(test_program PRIVATE REEB_SKELETON_CLI="$<TARGET_FILE:reeb_skeleton>")
+  target_link_libraries(test_program PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_program reeb_skeleton)
 endif()
 # find_package(Reeb_skeleton) from an install prefix.
 add_test(NAME install_consumer

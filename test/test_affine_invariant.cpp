@@ -34,6 +34,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_affine_invariant {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -484,3 +487,5 @@ TEST_CASE("ring graphs with parallel arcs, holes and several components", "[affi
   for(auto n : boost::make_iterator_range(vertices(rt.skeleton)))
     for(auto v : rt.skeleton[n].vertices) CHECK((std::size_t(v) >= offset) == (rt.skeleton[n].component == 1));
 }
+
+} // namespace test_affine_invariant

@@ -21,6 +21,9 @@
 #include <utility>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_cli {
+
 namespace {
 
 using namespace Reeb_skeleton::testing;
@@ -390,3 +393,5 @@ TEST_CASE("cli: the kinematic method on a sequence, the diffusion distance, --fu
   const Run e = run("'" + torus + "' --eigenpairs 40 --quiet");
   CHECK(e.err.find("--eigenpairs is ignored") != std::string::npos);
 }
+
+} // namespace test_cli

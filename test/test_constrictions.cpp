@@ -24,6 +24,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_constrictions {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -480,3 +483,5 @@ TEST_CASE("rotate_part rejects parts it cannot rotate", "[deformation][bad-input
     CHECK(std::string(e.what()).find("not bounded by a constriction") != std::string::npos);
   }
 }
+
+} // namespace test_constrictions

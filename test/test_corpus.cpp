@@ -24,6 +24,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_corpus {
+
 namespace {
 
 using namespace Reeb_skeleton::testing;
@@ -490,3 +493,5 @@ TEST_CASE("corpus: --repair on the original Stanford bunny and the Newell teapot
   check_repair_outputs(dir + "stanford_bunny_original.off", 1); // 1113 isolated vertices
   check_repair_outputs(dir + "teapot_newell.off", 2);            // 403 duplicate points, 1 non-manifold vertex
 }
+
+} // namespace test_corpus

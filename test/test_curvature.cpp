@@ -23,6 +23,9 @@
 #include <set>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_curvature {
+
 namespace {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -369,3 +372,5 @@ TEST_CASE("curvature feature points with another policy; bad parameters", "[curv
                   RS::Bad_input);
   CHECK_THROWS_AS(RS::Tailor_curvature<Mesh>(m, RS::parameters::number_of_threads(-1)), RS::Bad_input);
 }
+
+} // namespace test_curvature

@@ -37,6 +37,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_distances {
+
 namespace {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -423,3 +426,5 @@ TEST_CASE("heat method: underflow on a long tube falls back to edge Dijkstra", "
   CHECK(!ok.has_fallen_back());
   CHECK(e[400 * 8] == Approx(400 * ring_spacing).epsilon(0.03));
 }
+
+} // namespace test_distances

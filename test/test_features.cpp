@@ -30,6 +30,9 @@
 #include <set>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_features {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -590,3 +593,5 @@ TEST_CASE("ridge sharpening stays within reach and sharpens the ridge", "[featur
   }
   CHECK(moved > 0u);
 }
+
+} // namespace test_features

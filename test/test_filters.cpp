@@ -21,6 +21,9 @@
 #include <random>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_filters {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -124,3 +127,5 @@ TEST_CASE("strong minima: deep and prominent minima only", "[filters][minima]")
   CHECK(strong_minima(ramp, 0.5, 0.5).empty());
   CHECK(strong_minima({-1., -2.}, 0.5, 0.5).empty());
 }
+
+} // namespace test_filters

@@ -30,6 +30,9 @@
 #include <fstream>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_fs_metric {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -347,3 +350,5 @@ TEST_CASE("the fs distance and the integral invariants compose with every method
   for(const auto* r : {&b, &d}) CHECK(r->feature_points.size() >= 1u);
   for(const auto* r : {&a, &b, &c, &d, &e}) CHECK(RS::number_of_independent_cycles(r->skeleton) == 0u);
 }
+
+} // namespace test_fs_metric

@@ -42,6 +42,9 @@
 
 #include <unistd.h>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_io {
+
 namespace {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -1228,3 +1231,5 @@ TEST_CASE("a binary OFF header with an edge count near 2^31 is rejected before C
   CHECK(problem_of<Surface_mesh>(tmp.write("edges_boundary.off", boundary), &msg) == Input_problem::unreadable_file);
   CHECK_THAT(msg, Catch::Matchers::Contains("edge count 1073741824 is out of range"));
 }
+
+} // namespace test_io

@@ -41,6 +41,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_kinematic {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -545,3 +548,5 @@ TEST_CASE("Composition: every feature x distance x graph policy, with diffusion 
     }
   }
 }
+
+} // namespace test_kinematic

@@ -26,6 +26,9 @@
 
 #include <unistd.h>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_procedural_shapes {
+
 namespace {
 
 using namespace Reeb_skeleton::testing;
@@ -522,3 +525,5 @@ TEST_CASE("procedural shapes: the soup checks reject defects", "[procedural]")
   CHECK_FALSE(is_closed_manifold(pinched));
   CHECK(soup_number_of_components(pinched) == 1);
 }
+
+} // namespace test_procedural_shapes

@@ -32,6 +32,9 @@
 #include <tuple>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_quality {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -477,3 +480,5 @@ TEST_CASE("Merge of parts: bad options are named", "[quality][merge][errors]")
   CHECK_THROWS_AS(RS::enhanced_topological_skeleton(m, P::merge_continuation_ratio(0.5)), RS::Bad_input);
   CHECK_THROWS_AS(RS::enhanced_topological_skeleton(m, P::merge_parts(false).minimum_part_area(0.1)), RS::Bad_input);
 }
+
+} // namespace test_quality

@@ -34,6 +34,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_skeleton {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -572,3 +575,5 @@ TEST_CASE("every method gives the same answer at any scale a double holds", "[sk
     }
   }
 }
+
+} // namespace test_skeleton

@@ -32,6 +32,9 @@
 #include <limits>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_spectral {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -520,3 +523,5 @@ TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orient
     }
   }
 }
+
+} // namespace test_spectral

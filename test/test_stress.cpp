@@ -31,6 +31,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_stress {
+
 namespace {
 
 namespace RS = Reeb_skeleton;
@@ -196,3 +199,5 @@ TEST_CASE("stress: random vertex functions and random sources through the graph 
     CHECK(long(RS::number_of_independent_cycles(rings)) == s.genus);
   }
 }
+
+} // namespace test_stress

@@ -25,6 +25,9 @@
 #include <string>
 #include <vector>
 
+// Its own namespace: the test files share translation units (test/CMakeLists.txt).
+namespace test_sweep {
+
 namespace {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -308,3 +311,5 @@ TEST_CASE("degenerate saddles on coarse tori and random functions keep cycles = 
   // The case exists: otherwise this test would prove nothing.
   CHECK(lossy_steps > 0);
 }
+
+} // namespace test_sweep

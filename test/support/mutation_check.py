@@ -25,7 +25,7 @@ import xml.etree.ElementTree as ET
 
 INC = "include/Reeb_skeleton/"
 
-# id, file, old text, new text, what it breaks, test programs to rebuild and run
+# id, file, old text, new text, what it breaks, test files whose programs to rebuild and run
 MUTATIONS = [
     ("dijkstra-first-label", INC + "internal/Graph_distances.h",
      "if(du < d[u] && du <= radius) {",
@@ -92,14 +92,22 @@ def build(build_dir, target):
     return r.returncode == 0, r.stdout[-2000:]
 
 
-def failing_cases(build_dir, program):
-    """Names of the failing test cases of one program (all its cases, [shared] included)."""
+def program_of(build_dir, test_file):
+    """The test program that holds a test file (test/CMakeLists.txt groups them)."""
+    with open(os.path.join(build_dir, "test", "test_programs.txt")) as f:
+        return dict(line.split() for line in f if line.strip())[test_file]
+
+
+def failing_cases(build_dir, test_file):
+    """Names of the failing test cases of one test file (all its cases, [shared] included)."""
+    program = os.path.join(build_dir, "test", program_of(build_dir, test_file))
+    only = ["-#", "[#" + test_file + "]"]
     with tempfile.NamedTemporaryFile(suffix=".xml", delete=False) as f:
         out = f.name
     try:
-        subprocess.run([os.path.join(build_dir, "test", program), "-r", "junit", "-o", out],
+        subprocess.run([program] + only + ["-r", "junit", "-o", out],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=900)
-        listed = subprocess.run([os.path.join(build_dir, "test", program), "--list-test-names-only"],
+        listed = subprocess.run([program] + only + ["--list-test-names-only"],
                                 stdout=subprocess.PIPE, text=True).stdout.splitlines()
         names = sorted((n.strip() for n in listed if n.strip()), key=len, reverse=True)
         failed = set()
@@ -140,7 +148,7 @@ def main():
                     old_text = subprocess.run(["git", "show", tests_from + ":" + source], stdout=subprocess.PIPE,
                                               text=True, check=True).stdout
                     open(source, "w").write(old_text)
-                ok, log = build(build_dir, program)
+                ok, log = build(build_dir, program_of(build_dir, program))
                 result["caught_by"][program] = failing_cases(build_dir, program) if ok else ["(does not compile)"]
         finally:
             open(path, "w").write(original)
@@ -149,7 +157,7 @@ def main():
         result["caught"] = any(result["caught_by"].values())
         print(json.dumps(result), flush=True)
         for program in programs:  # back to the real code (ccache: a cache hit)
-            build(build_dir, program)
+            build(build_dir, program_of(build_dir, program))
 
 
 if __name__ == "__main__":

@@ -3,8 +3,8 @@
 # collection made by others (../shared/data).  Without it they are reported to
 # CTest as skipped (exit 77), unless REEB_SKELETON_REQUIRE_SHARED_DATA=1 (CI),
 # where a missing collection is a failure.
-#   run_shared.sh SHARED_DIR PROGRAM
-shared="$1"; program="$2"
+#   run_shared.sh SHARED_DIR PROGRAM [ARGS...]   (ARGS default: [shared])
+shared="$1"; program="$2"; shift 2
 if [ ! -f "$shared/MANIFEST.md" ]; then
   if [ "${REEB_SKELETON_REQUIRE_SHARED_DATA:-0}" = "1" ]; then
     echo "the shared mesh collection is missing at $shared (required: REEB_SKELETON_REQUIRE_SHARED_DATA=1)"
@@ -13,4 +13,5 @@ if [ ! -f "$shared/MANIFEST.md" ]; then
   echo "skipped: no shared mesh collection at $shared"
   exit 77
 fi
-exec "$program" "[shared]"
+[ $# -eq 0 ] && set -- "[shared]"
+exec "$program" "$@"
