@@ -187,7 +187,10 @@ std::vector<double> bgl_dijkstra(const Surface_mesh& m, const std::vector<std::s
   }
   std::vector<double> best(num_vertices(m), inf), d(num_vertices(m));
   for(std::size_t s : sources) {
-    boost::dijkstra_shortest_paths(g, s, boost::distance_map(d.data()));
+    // Not a raw pointer as the map: where CGAL has included Boost's CSR graph,
+    // its boost::detail::get hides the pointer overloads from dijkstra's lookup.
+    boost::dijkstra_shortest_paths(
+      g, s, boost::distance_map(boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, g))));
     for(std::size_t i = 0; i < d.size(); ++i) best[i] = (std::min)(best[i], d[i]);
   }
   return best;

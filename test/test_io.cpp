@@ -1232,4 +1232,31 @@ TEST_CASE("a binary OFF header with an edge count near 2^31 is rejected before C
   CHECK_THAT(msg, Catch::Matchers::Contains("edge count 1073741824 is out of range"));
 }
 
+TEST_CASE("a binary OFF header is read as CGAL reads it, whatever ends its keyword", "[io][read][off]")
+{
+  // The fuzzer's input (fuzz/seeds/off/binary_keyword_terminator.off): to
+  // CGAL 5.5, "COFF;BINARY" is a binary header (one character of any kind
+  // ends the keyword), so its counts must be checked as well.  The check
+  // expected blanks after the keyword, and CGAL overflowed on these counts.
+  Temp_dir tmp;
+  std::string msg;
+  const std::string bytes(
+    "\x43\x4f\x46\x46\x3b\x42\x49\x4e\x41\x52\x59\xff\xff\xff\x33\x00"
+    "\x00\x00\x04\x00\x00\x00\x05\x00\x4f\x46\x46\x20\x42\x49\x4e\x41"
+    "\x52\x59\x0a\x00\x4f\xb4\x46\x46\x0a\x33\x30\x20\x00\x00\x04\x00"
+    "\x00\x00\x04\x00\x00\x00\x04\x00\x00\x00\x05\x00\x4f\x46\x46\x20"
+    "\x42\x49\x4e\x41\x52\x59\x0a\x00\x00\xb4\x04\x00\x00\x00\x30\x04"
+    "\x00\x0a",
+    82);
+  CHECK(problem_of<Surface_mesh>(tmp.write("terminator.off", bytes), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("the binary header announces 5223494 vertices"));
+  // SKEL has no edge count; a header that ends before its counts.
+  std::string skel("SKEL BINARY\n\x7f\0\0\0\x7f\0\0\0", 20);
+  CHECK(problem_of<Surface_mesh>(tmp.write("skel.off", skel), &msg) == Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("announces 2130706432 vertices"));
+  CHECK(problem_of<Surface_mesh>(tmp.write("short.off", std::string("OFF BINARY\n\0\0\0\4\0", 16)), &msg) ==
+        Input_problem::unreadable_file);
+  CHECK_THAT(msg, Catch::Matchers::Contains("ends before its vertex and face counts"));
+}
+
 } // namespace test_io

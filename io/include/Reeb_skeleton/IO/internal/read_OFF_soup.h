@@ -180,17 +180,6 @@ private:
   const std::string& path_;
 };
 
-/// True when `data` starts with an OFF header followed by "BINARY".
-inline bool is_binary_OFF(const std::string& data)
-{
-  const std::size_t b = data.find_first_not_of(" \t\r\n");
-  if(b == std::string::npos) return false;
-  const std::size_t e = data.find_first_of(" \t\r\n", b);
-  if(e == std::string::npos || e - b < 3 || data.compare(e - 3, 3, "OFF") != 0) return false;
-  const std::size_t k = data.find_first_not_of(" \t", e);
-  return k != std::string::npos && data.compare(k, 6, "BINARY") == 0;
-}
-
 /// Parses a text OFF file (any variant).  Throws `Bad_input` naming the
 /// vertex or face and its line; `points` and `polygons` are filled only on success.
 template <class Point>
@@ -279,14 +268,13 @@ void read_text_OFF(const std::string& data, const std::string& path, std::vector
   polygons = std::move(polys);
 }
 
-/// The vertex, face and edge counts of a binary OFF header, read as CGAL 5.5's
-/// `File_header_OFF` reads them (keyword, `BINARY`, the rest of its line,
-/// then big-endian 32-bit integers, a dimension first for `nOFF`); false
-/// when the header is not of that form (CGAL's scanner then rejects it).
-/// Needed because CGAL computes `2 * ne` and `int(2.1 * (nv + nf))` from them
-/// before any check: counts near 2^31 overflow the int (undefined behaviour,
-/// found by the fuzzer on `OFF BINARY` followed by arbitrary bytes).
-inline bool binary_OFF_counts(const std::string& data, long long& nv, long long& nf, long long& ne)
+/// Where the counts of a binary OFF (or SKEL) header start, the header read
+/// as CGAL 5.5's `File_header_OFF` reads it: blanks and `#` lines, the
+/// keyword (its first character, then alphanumerics up to one terminating
+/// character of any kind, which CGAL consumes: "COFF;BINARY" is a binary
+/// header to CGAL), blanks and `#` lines, `BINARY`, the rest of its line.
+/// `std::string::npos` when the data is not such a header.
+inline std::size_t binary_OFF_body(const std::string& data, bool& skel, bool& n_dimensional)
 {
   std::size_t at = 0;
   auto skip_blanks_and_comments = [&] {
@@ -300,16 +288,41 @@ inline bool binary_OFF_counts(const std::string& data, long long& nv, long long&
     }
   };
   skip_blanks_and_comments();
-  const std::size_t keyword = at;
+  if(at == data.size()) return std::string::npos;
+  const std::size_t keyword = at++;
   while(at < data.size() && std::isalnum(static_cast<unsigned char>(data[at]))) ++at;
   const std::string word = data.substr(keyword, at - keyword);
-  if(word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return false;
-  const bool n_dimensional = word.size() >= 4 && word[word.size() - 4] == 'n';
+  if(at < data.size()) ++at; // the terminator
+  skel = word.size() >= 4 && word.compare(word.size() - 4, 4, "SKEL") == 0;
+  if(!skel && (word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0)) return std::string::npos;
+  const std::size_t suffix = skel ? 4 : 3;
+  n_dimensional = word.size() > suffix && word[word.size() - suffix - 1] == 'n';
   skip_blanks_and_comments();
-  if(data.compare(at, 6, "BINARY") != 0) return false;
+  if(data.compare(at, 6, "BINARY") != 0) return std::string::npos;
   at += 6;
   if(at < data.size() && data[at++] != '\n')
     while(at < data.size() && data[at++] != '\n') {}
+  return at;
+}
+
+/// True when `data` starts with a binary OFF header (`binary_OFF_body`).
+inline bool is_binary_OFF(const std::string& data)
+{
+  bool skel = false, n_dimensional = false;
+  return binary_OFF_body(data, skel, n_dimensional) != std::string::npos;
+}
+
+/// The vertex, face and edge counts of a binary OFF header: big-endian 32-bit
+/// integers after `binary_OFF_body`, a dimension first for `nOFF`, no edge
+/// count for SKEL; false when the file ends before them.
+/// Needed because CGAL computes `2 * ne` and `int(2.1 * (nv + nf))` from them
+/// before any check: counts near 2^31 overflow the int (undefined behaviour,
+/// found by the fuzzer on `OFF BINARY` followed by arbitrary bytes).
+inline bool binary_OFF_counts(const std::string& data, long long& nv, long long& nf, long long& ne)
+{
+  bool skel = false, n_dimensional = false;
+  std::size_t at = binary_OFF_body(data, skel, n_dimensional);
+  if(at == std::string::npos) return false;
   auto int32 = [&](long long& v) {
     if(at + 4 > data.size()) return false;
     std::uint32_t u = 0;
@@ -319,7 +332,8 @@ inline bool binary_OFF_counts(const std::string& data, long long& nv, long long&
   };
   long long dimension = 0;
   if(n_dimensional && !int32(dimension)) return false;
-  return int32(nv) && int32(nf) && int32(ne);
+  ne = 0;
+  return int32(nv) && int32(nf) && (skel || int32(ne));
 }
 
 /// Reads a binary OFF file with CGAL's scanner.  Counts are bounded by the
@@ -331,16 +345,17 @@ void read_binary_OFF(const std::string& data, const std::string& path, std::vect
   auto fail = [&](const std::string& what) { throw Bad_input(Input_problem::unreadable_file, path + ": " + what); };
   // A binary vertex takes 12 bytes, a face at least 8: checked before CGAL's
   // header reader sees counts it would overflow on (binary_OFF_counts).
+  // Called on data that `is_binary_OFF` accepted: the counts follow the header.
   long long header_nv = 0, header_nf = 0, header_ne = 0;
-  if(binary_OFF_counts(data, header_nv, header_nf, header_ne)) {
-    if(header_nv < 0 || static_cast<unsigned long long>(header_nv) > data.size() / 12)
-      fail("the binary header announces " + std::to_string(header_nv) + " vertices, more than the file can hold");
-    if(header_nf < 0 || static_cast<unsigned long long>(header_nf) > data.size() / 8)
-      fail("the binary header announces " + std::to_string(header_nf) + " faces, more than the file can hold");
-    // Binary OFF stores no edges: the count is unused, but CGAL doubles it.
-    if(header_ne <= -(1LL << 30) || header_ne >= (1LL << 30))
-      fail("the binary header's edge count " + std::to_string(header_ne) + " is out of range");
-  }
+  if(!binary_OFF_counts(data, header_nv, header_nf, header_ne))
+    fail("the binary header ends before its vertex and face counts");
+  if(header_nv < 0 || static_cast<unsigned long long>(header_nv) > data.size() / 12)
+    fail("the binary header announces " + std::to_string(header_nv) + " vertices, more than the file can hold");
+  if(header_nf < 0 || static_cast<unsigned long long>(header_nf) > data.size() / 8)
+    fail("the binary header announces " + std::to_string(header_nf) + " faces, more than the file can hold");
+  // Binary OFF stores no edges: the count is unused, but CGAL doubles it.
+  if(header_ne <= -(1LL << 30) || header_ne >= (1LL << 30))
+    fail("the binary header's edge count " + std::to_string(header_ne) + " is out of range");
   Memory_streambuf buf(data.data(), data.size());
   std::istream is(&buf);
   CGAL::File_scanner_OFF scanner(is, /*verbose*/ false);
