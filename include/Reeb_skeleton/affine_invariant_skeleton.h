@@ -90,7 +90,7 @@ make_fixed_feature_points(const VertexRange& points)
 ///     high-curvature caps of each radius, united) or `components` (components of the largest angle over the
 ///     radii above the threshold, as in the paper)} \cgalParamDefault{`Feature_region_rule::scale_discs`} \cgalParamNEnd
 ///   \cgalParamNBegin{tailor_radii} \cgalParamDescription{radii of the Tailor curvature, fractions of the mesh's
-///     reference length} \cgalParamDefault{{0.06, 0.12, 0.18} with `scale_discs`,
+///     reference length} \cgalParamDefault{{0.06, 0.09, 0.12} with `scale_discs`,
 ///     `Tailor_curvature::default_radii()` {0.01, 0.02, 0.04} with `components`} \cgalParamNEnd
 ///   \cgalParamNBegin{curvature_threshold} \cgalParamDescription{a vertex is of high curvature when its Tailor
 ///     angle exceeds it at one radius at least} \cgalParamDefault{0.75 pi} \cgalParamNEnd

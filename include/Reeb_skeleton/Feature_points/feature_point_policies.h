@@ -106,11 +106,10 @@ class Curvature_region_features
 
 public:
   /// Radii of the `scale_discs` rule, relative to the reference length of
-  /// `Tailor_curvature`: {0.06, 0.12, 0.18}, from the thickness of a limb to
-  /// that of a blunt end (a head, a mantle: a protrusion is a cap only at a
-  /// radius above its thickness); chosen on the tuning split
-  /// (doc/shape_quality.md).
-  static std::vector<double> default_disc_radii() { return {0.06, 0.12, 0.18}; }
+  /// `Tailor_curvature`: {0.06, 0.09, 0.12}, about the thickness of the
+  /// limbs of articulated shapes (doc/shape_quality.md; why not
+  /// {0.06, 0.12, 0.18}, which also sees blunt ends: same page).
+  static std::vector<double> default_disc_radii() { return {0.06, 0.09, 0.12}; }
 
   /// Tailor curvature at `relative_radii` (fractions of the mesh's reference
   /// length; empty: the rule's default), regions above `threshold` (default
