@@ -153,6 +153,27 @@ void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g
   assign_face_nodes(mesh, g, r);
 }
 
+/// Per face (by `face_index`), the label of the vertex that gives the face
+/// its node in `g` (its last vertex in the sweep order, `assign_face_nodes()`).
+template <class TriangleMesh, class FaceIndexMap>
+std::vector<std::size_t> face_labels(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
+                                     const std::vector<std::size_t>& vertex_labels, FaceIndexMap face_index)
+{
+  std::vector<Index> rank(g.order.size());
+  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
+  const TriangleMesh& tm = mesh.mesh();
+  std::vector<std::size_t> out(num_faces(tm), 0);
+  for(auto f : faces(tm)) {
+    Index last = -1;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+      const Index i = mesh.index(v);
+      if(last == -1 || rank[i] > rank[last]) last = i;
+    }
+    out[get(face_index, f)] = vertex_labels[std::size_t(last)];
+  }
+  return out;
+}
+
 /// Per component, an estimate of the diameter under `distance`: the
 /// largest distance from the vertex farthest from its smallest vertex (a
 /// double sweep; exact on trees, within a factor 2 always).
@@ -337,6 +358,12 @@ struct Kinematic_sequence_result
   /// overlaps most, matched one to one, or an extra label from
   /// `sequence.skeleton`'s node count up.
   std::vector<std::vector<std::size_t> > frame_labels;
+  /// Per frame, the label of every vertex (by vertex index) and of every face
+  /// (by face index): its node's label, except in a node that holds most of
+  /// two or more sequence-wide regions (the frame's intervals joined them),
+  /// whose vertices keep the label of those regions (`consistent_labels()`);
+  /// a face takes the label of the vertex that gives it its node.
+  std::vector<std::vector<std::size_t> > frame_vertex_labels, frame_face_labels;
   /// Labels in use: sequence-wide regions plus extra labels.
   std::size_t number_of_labels = 0;
   /// Seconds per stage of the sequence-wide part, and symbolic analyses of
@@ -350,23 +377,13 @@ struct Kinematic_sequence_result
   std::size_t cold_solves = 0, warm_solves = 0;
 
   /// The label of every vertex (by vertex index) in frame `f`.
-  std::vector<std::size_t> vertex_labels(std::size_t f) const
-  {
-    std::vector<std::size_t> out(frames[f].vertex_node.size());
-    for(std::size_t v = 0; v < out.size(); ++v) out[v] = frame_labels[f][frames[f].vertex_node[v]];
-    return out;
-  }
+  const std::vector<std::size_t>& vertex_labels(std::size_t f) const { return frame_vertex_labels[f]; }
   /// The label of every face (by face index) in frame `f`.
-  std::vector<std::size_t> face_labels(std::size_t f) const
-  {
-    std::vector<std::size_t> out(frames[f].face_node.size());
-    for(std::size_t i = 0; i < out.size(); ++i) out[i] = frame_labels[f][frames[f].face_node[i]];
-    return out;
-  }
+  const std::vector<std::size_t>& face_labels(std::size_t f) const { return frame_face_labels[f]; }
   /// The fraction of vertices whose label in frame `f` is their sequence-wide one.
   double label_agreement(std::size_t f) const
   {
-    const std::vector<std::size_t> l = vertex_labels(f);
+    const std::vector<std::size_t>& l = vertex_labels(f);
     std::size_t same = 0;
     for(std::size_t v = 0; v < l.size(); ++v) same += l[v] == sequence.vertex_node[v] ? 1 : 0;
     return l.empty() ? 1. : double(same) / double(l.size());
@@ -544,17 +561,17 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   // boundary between the regions that carry the same two labels moves by the
   // same candidate step (fewer if that is not a collar in the frame); the
   // others find their own concavity.
-  auto label_frames = [&]() {
+  auto label_frames = [&](std::vector<std::vector<std::size_t> >* vertex_labels) {
     std::vector<std::vector<std::size_t> > owners;
     std::vector<std::size_t> counts;
     for(std::size_t f = 0; f < nf; ++f)
       owners.emplace_back(graphs[f].owner.begin(), graphs[f].owner.end()), counts.push_back(graphs[f].nodes.size());
     return consistent_labels(std::vector<std::size_t>(sequence_graph.owner.begin(), sequence_graph.owner.end()),
-                             sequence_graph.nodes.size(), owners, counts, out.number_of_labels);
+                             sequence_graph.nodes.size(), owners, counts, out.number_of_labels, vertex_labels);
   };
   if(refine) {
     internal::Stage_timer timer(out.timings, progress);
-    const std::vector<std::vector<std::size_t> > labels = label_frames();
+    const std::vector<std::vector<std::size_t> > labels = label_frames(nullptr);
     const std::vector<internal::Boundary_move> moves =
       refinement.refine(mesh0.arrays(), mean_mu, mean_kmin, sequence_graph);
     timer.done("sequence_refinement");
@@ -582,7 +599,10 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
       for(Index v : points) rf.feature_points.push_back(mesh[f]->vertex(v));
       internal::finish_result(*mesh[f], graphs[f], rf);
     }
-    out.frame_labels = label_frames();
+    out.frame_labels = label_frames(&out.frame_vertex_labels);
+    for(std::size_t f = 0; f < nf; ++f)
+      out.frame_face_labels.push_back(
+        internal::face_labels(*mesh[f], graphs[f], out.frame_vertex_labels[f], out.frames[f].face_index_map));
     timer.done("output_and_labels");
   }
   out.symbolic_analyses = spectrum->number_of_analyses();

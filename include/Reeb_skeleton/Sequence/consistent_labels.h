@@ -35,6 +35,15 @@ namespace Reeb_skeleton {
 /// So labels are unique within a frame except for the pieces of a split
 /// region, which share the region's label.
 ///
+/// With `vertex_labels`, also the label of every vertex of every frame: its
+/// region's, except in a frame region that holds more than half of the
+/// vertices of each of two or more reference regions (the frame joined
+/// regions that persist in it, e.g. its interval graph found one component
+/// where the reference found two).  There a vertex whose reference region is
+/// one of those keeps that region's label: the frame's region is cut for
+/// its labels where the reference is, and each joined region keeps its
+/// name; its other vertices take the region's label.
+///
 /// `reference[v]` and `frames[f][v]` are the regions of vertex `v`
 /// (0 .. `reference_regions - 1`, 0 .. `frame_regions[f] - 1`).  Returns, per
 /// frame, the label of each of its regions; `number_of_labels` gets the
@@ -42,9 +51,12 @@ namespace Reeb_skeleton {
 inline std::vector<std::vector<std::size_t> >
 consistent_labels(const std::vector<std::size_t>& reference, std::size_t reference_regions,
                   const std::vector<std::vector<std::size_t> >& frames, const std::vector<std::size_t>& frame_regions,
-                  std::size_t& number_of_labels)
+                  std::size_t& number_of_labels, std::vector<std::vector<std::size_t> >* vertex_labels = nullptr)
 {
   const std::size_t n = reference.size();
+  std::vector<std::size_t> reference_size(reference_regions, 0);
+  for(std::size_t v = 0; v < n; ++v) ++reference_size[reference[v]];
+  if(vertex_labels) vertex_labels->assign(frames.size(), std::vector<std::size_t>());
   std::vector<std::vector<std::size_t> > labels(frames.size());
   // Extra labels: the vertices of the region that created each one.
   std::vector<std::vector<char> > extra;
@@ -106,6 +118,23 @@ consistent_labels(const std::vector<std::size_t>& reference, std::size_t referen
       }
       extra_taken[best] = 1;
       label[r] = reference_regions + best;
+    }
+    if(vertex_labels) {
+      // Reference regions held (more than half of their vertices) by each
+      // frame region; a region holding two or more is cut along them.
+      std::vector<std::size_t> holds(nr, 0);
+      for(const auto& p : pairs)
+        if(2 * std::get<2>(p) > reference_size[std::get<1>(p)]) ++holds[std::get<0>(p)];
+      std::vector<std::size_t> cut; // keys region * reference_regions + reference, sorted
+      for(const auto& p : pairs)
+        if(holds[std::get<0>(p)] >= 2 && 2 * std::get<2>(p) > reference_size[std::get<1>(p)])
+          cut.push_back(std::get<0>(p) * reference_regions + std::get<1>(p));
+      std::sort(cut.begin(), cut.end());
+      std::vector<std::size_t>& out = (*vertex_labels)[f];
+      out.resize(n);
+      for(std::size_t v = 0; v < n; ++v)
+        out[v] = std::binary_search(cut.begin(), cut.end(), own[v] * reference_regions + reference[v]) ? reference[v]
+                                                                                                      : label[own[v]];
     }
   }
   number_of_labels = reference_regions + extra.size();
