@@ -296,6 +296,48 @@ TEST_CASE("Kinematic sequences: identical frames, labels, connectivity checks", 
   CHECK_THROWS_AS(RS::kinematic_reeb_graph_sequence(std::vector<Mesh>()), RS::Bad_input);
 }
 
+TEST_CASE("Kinematic sequences: a frame that joins two persisting regions keeps both labels", "[kinematic][sequence]")
+{
+  // Reference regions A = 0..39, B = 40..59, C = 60..99 of 100 vertices.
+  // Frame 0 joins A and B into one region (its intervals found one
+  // component there); frame 1 keeps them apart but moves their boundary by
+  // 5 vertices; frame 2 joins B with 10 vertices only of C (less than half
+  // of C: not a region it holds).
+  const std::size_t n = 100;
+  std::vector<std::size_t> reference(n);
+  for(std::size_t v = 0; v < n; ++v) reference[v] = v < 40 ? 0 : v < 60 ? 1 : 2;
+  std::vector<std::vector<std::size_t> > frames(3, std::vector<std::size_t>(n));
+  for(std::size_t v = 0; v < n; ++v) {
+    frames[0][v] = v < 60 ? 0 : 1;
+    frames[1][v] = v < 45 ? 0 : v < 60 ? 1 : 2;
+    frames[2][v] = v < 40 ? 0 : v < 70 ? 1 : 2;
+  }
+  std::size_t labels = 0;
+  std::vector<std::vector<std::size_t> > vertex;
+  const std::vector<std::vector<std::size_t> > region =
+    RS::consistent_labels(reference, 3, frames, {2, 3, 3}, labels, &vertex);
+  CHECK(labels == 3);
+  auto kept = [&](const std::vector<std::size_t>& l) {
+    std::size_t same = 0;
+    for(std::size_t v = 0; v < n; ++v) same += l[v] == reference[v] ? 1 : 0;
+    return same;
+  };
+  std::vector<std::size_t> per_region(n);
+  for(std::size_t v = 0; v < n; ++v) per_region[v] = region[0][frames[0][v]];
+  // Per region, the joined region's vertices all took A's label (the old
+  // labelling: 20 vertices lost); cut along the reference, none is.
+  CHECK(region[0] == std::vector<std::size_t>({0, 2}));
+  CHECK(kept(per_region) == 80);
+  CHECK(kept(vertex[0]) == 100);
+  // Not a copy of the reference: a moved boundary still costs its vertices,
+  // and a region holding one reference region and a small part of another is
+  // not cut.
+  CHECK(kept(vertex[1]) == 95);
+  CHECK(kept(vertex[2]) == 90);
+  for(std::size_t f = 1; f < 3; ++f)
+    for(std::size_t v = 0; v < n; ++v) CHECK(vertex[f][v] == region[f][frames[f][v]]);
+}
+
 TEST_CASE("Kinematic sequences: the warm start gives the cold answer", "[kinematic][sequence]")
 {
   // Frames: a pose, the same pose held (coordinates moved by 1e-11 of the

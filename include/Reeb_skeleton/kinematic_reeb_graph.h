@@ -229,29 +229,43 @@ std::vector<Index> persistent_feature_points(const std::vector<std::vector<Index
   return accepted;
 }
 
-/// The interval boundaries of the sequence-wide mu moved to the same
-/// quantiles of a frame's mu, per component: the frame is cut where the
-/// sequence is, whatever monotone change mu went through.
+/// The interval boundaries of the sequence-wide mu carried to a frame, per
+/// component: each boundary `L` of the sequence becomes the level `c` of the
+/// frame's mu whose sublevel set `{mu_f < c}` differs from the sequence's
+/// `{mean < L}` in the fewest vertices.  So the frame is cut where the
+/// sequence is, vertex for vertex as far as one level of the frame's own mu
+/// allows; the same quantile instead (the earlier rule) keeps the count
+/// below the level but not which vertices are there.  Ties go to the lowest
+/// such level; only values enter, so the choice does not depend on the
+/// vertex numbering.
 inline std::vector<std::vector<double> > transported_levels(const std::vector<std::vector<double> >& levels,
                                                             const std::vector<double>& mean,
                                                             const std::vector<double>& frame,
                                                             const std::vector<Index>& component, Index nc)
 {
-  std::vector<std::vector<double> > by_mean(static_cast<std::size_t>(nc)), by_frame(static_cast<std::size_t>(nc));
-  for(std::size_t v = 0; v < mean.size(); ++v)
-    by_mean[component[v]].push_back(mean[v]), by_frame[component[v]].push_back(frame[v]);
+  std::vector<std::vector<std::size_t> > members(static_cast<std::size_t>(nc));
+  for(std::size_t v = 0; v < mean.size(); ++v) members[component[v]].push_back(v);
   std::vector<std::vector<double> > out(static_cast<std::size_t>(nc));
   for(Index c = 0; c < nc && std::size_t(c) < levels.size(); ++c) {
-    std::vector<double>& a = by_mean[c];
-    std::vector<double>& b = by_frame[c];
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
+    std::vector<std::size_t>& m = members[c];
+    std::sort(m.begin(), m.end(), [&](std::size_t x, std::size_t y) { return frame[x] < frame[y]; });
     const std::vector<double>& l = levels[c];
     for(std::size_t k = 1; k + 1 < l.size(); ++k) {
-      // The rank of the level among the sequence's values; the frame's value of that rank.
-      const std::size_t rank = std::size_t(std::lower_bound(a.begin(), a.end(), l[k]) - a.begin());
-      if(rank == 0 || rank >= b.size()) continue;
-      out[c].push_back(0.5 * (b[rank - 1] + b[rank]));
+      // Sweep the frame's values upwards: the difference from {mean < L}
+      // drops by one at a vertex of that set and grows by one at another; a
+      // level can only sit between two distinct values.
+      long difference = 0;
+      for(std::size_t v : m) difference += mean[v] < l[k] ? 1 : 0;
+      long best = difference;
+      std::size_t below = 0; // vertices below the best level
+      for(std::size_t i = 0; i < m.size();) {
+        std::size_t j = i;
+        for(; j < m.size() && frame[m[j]] == frame[m[i]]; ++j) difference += mean[m[j]] < l[k] ? -1 : 1;
+        if(difference < best && j < m.size()) best = difference, below = j;
+        i = j;
+      }
+      if(below == 0) continue; // no level of the frame does better than none
+      out[c].push_back(0.5 * (frame[m[below - 1]] + frame[m[below]]));
     }
   }
   return out;
@@ -558,9 +572,9 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
 
   // The boundary refinement, consistent over the sequence: the sequence-wide
   // boundaries move to the deepest concavity of the mean K_min; each frame's
-  // boundary between the regions that carry the same two labels moves by the
-  // same candidate step (fewer if that is not a collar in the frame); the
-  // others find their own concavity.
+  // boundary between the regions that carry the same two labels moves to the
+  // candidate level that best reproduces the sequence-wide move; the others
+  // find their own concavity.
   auto label_frames = [&](std::vector<std::vector<std::size_t> >* vertex_labels) {
     std::vector<std::vector<std::size_t> > owners;
     std::vector<std::size_t> counts;
@@ -583,7 +597,18 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
           if(std::size_t(m.lower) == a && std::size_t(m.upper) == b) return step = m.step, true;
         return false;
       };
-      refinement.refine(mesh[f]->arrays(), mu[f], mean_kmin, graphs[f], same_step);
+      // Such a boundary goes to the candidate level at which the frame
+      // agrees best with the sequence-wide refined segmentation: a vertex
+      // that changes node counts -1 if its sequence-wide region carries the
+      // label it moves to, +1 otherwise.  The same step in level units (the
+      // earlier rule) is not the same move once mu has changed.
+      auto disagreement = [&](Index lower, Index upper, const std::vector<Index>& band, bool up) {
+        const std::size_t to = labels[f][std::size_t(up ? lower : upper)];
+        long c = 0;
+        for(Index v : band) c += std::size_t(sequence_graph.owner[std::size_t(v)]) == to ? -1 : 1;
+        return c;
+      };
+      refinement.refine(mesh[f]->arrays(), mu[f], mean_kmin, graphs[f], same_step, disagreement);
       frame_timer.done("refinement");
     }
   }

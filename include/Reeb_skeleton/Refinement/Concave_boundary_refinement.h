@@ -74,14 +74,16 @@ public:
   }
 
   /// The same on arrays, with K_min given; returns what each boundary did.
-  /// `forced(lower, upper, step)`: see `internal::Concave_boundaries::run()`.
-  std::vector<internal::Boundary_move> refine(const Mesh_arrays& a, const std::vector<double>& f,
-                                              const std::vector<double>& kmin, Region_graph& g,
-                                              std::function<bool(Index, Index, int&)> forced = {}) const
+  /// `forced(lower, upper, step)`, `cost(lower, upper, band, up)`: see
+  /// `internal::Concave_boundaries::run()`.
+  std::vector<internal::Boundary_move>
+  refine(const Mesh_arrays& a, const std::vector<double>& f, const std::vector<double>& kmin, Region_graph& g,
+         std::function<bool(Index, Index, int&)> forced = {},
+         std::function<long(Index, Index, const std::vector<Index>&, bool)> cost = {}) const
   {
     const internal::Triangle_arrays t = internal::make_triangle_arrays(a);
     internal::Concave_boundaries boundaries(a, t, f, kmin, options_);
-    return boundaries.run(g, std::move(forced));
+    return boundaries.run(g, std::move(forced), std::move(cost));
   }
 
 private:

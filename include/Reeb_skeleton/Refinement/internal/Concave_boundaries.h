@@ -66,9 +66,18 @@ public:
   /// deepest concavity (the closest valid one towards the boundary if that
   /// one is not a collar): how a mesh sequence moves every frame's boundary
   /// where the sequence-wide one moved.
-  std::vector<Boundary_move> run(Region_graph& g, std::function<bool(index, index, int&)> forced = {})
+  ///
+  /// `cost(lower, upper, band, up)`, if given, replaces the imposed step of a
+  /// forced boundary: every valid candidate on either side is tried and the
+  /// one of least cost kept (no move costs 0; ties: the nearer candidate,
+  /// upwards first).  `band` is the set of vertices that would change node,
+  /// to `lower` if `up`, else to `upper`.  A sequence uses it to move each
+  /// frame's boundary to where the sequence-wide one went, vertex for vertex.
+  std::vector<Boundary_move> run(Region_graph& g, std::function<bool(index, index, int&)> forced = {},
+                                 std::function<long(index, index, const std::vector<index>&, bool)> cost = {})
   {
     forced_ = std::move(forced);
+    cost_ = std::move(cost);
     std::vector<Boundary_move> moves;
     std::vector<std::pair<index, index> > pairs;
     for(const auto& e : g.arcs) {
@@ -283,15 +292,17 @@ private:
 
     int imposed = 0;
     const bool is_forced = forced_ && forced_(A, B, imposed);
+    const bool by_cost = is_forced && bool(cost_);
+    long best_cost = 0;
     std::vector<index> best_band, b;
     bool best_up = true;
     for(int side = 0; side < 2; ++side) {
       const bool up = side == 0; // up: into B, the band leaves B for A
-      if(is_forced && (imposed == 0 || (imposed > 0) != up)) continue;
+      if(is_forced && !by_cost && (imposed == 0 || (imposed > 0) != up)) continue;
       const index region = up ? B : A, other = up ? A : B;
       const double extent = up ? g.nodes[B].f_max - c0 : c0 - g.nodes[A].f_min;
       if(!(extent > 0.)) continue;
-      const std::size_t last = is_forced ? std::size_t(imposed > 0 ? imposed : -imposed) : opt_.levels;
+      const std::size_t last = is_forced && !by_cost ? std::size_t(imposed > 0 ? imposed : -imposed) : opt_.levels;
       for(std::size_t l = 1; l <= last; ++l) {
         const double level = up ? c0 + opt_.window * extent * double(l) / double(opt_.levels)
                                 : c0 - opt_.window * extent * double(l) / double(opt_.levels);
@@ -316,7 +327,15 @@ private:
         }
         if(curves != curves0) break;
         const double d = std::abs(level - c0);
-        if(is_forced || e < m.energy || (e == m.energy && d < std::abs(m.new_level - c0))) {
+        if(by_cost) {
+          const long c = cost_(A, B, b, up);
+          if(c < best_cost || (c == best_cost && !best_band.empty() && d < std::abs(m.new_level - c0))) {
+            best_cost = c;
+            m.energy = e, m.new_level = level;
+            best_band = b, best_up = up;
+            m.step = up ? int(l) : -int(l);
+          }
+        } else if(is_forced || e < m.energy || (e == m.energy && d < std::abs(m.new_level - c0))) {
           m.energy = e, m.new_level = level;
           best_band = b, best_up = up;
           m.step = up ? int(l) : -int(l);
@@ -399,6 +418,7 @@ private:
   const std::vector<double>& k_;
   Concave_boundary_options opt_;
   std::function<bool(index, index, int&)> forced_;
+  std::function<long(index, index, const std::vector<index>&, bool)> cost_;
   std::vector<int> mark_;
   int stamp_ = 0;
   mutable Region_graph scratch_;
