@@ -338,6 +338,61 @@ TEST_CASE("Kinematic sequences: a frame that joins two persisting regions keeps 
     for(std::size_t v = 0; v < n; ++v) CHECK(vertex[f][v] == region[f][frames[f][v]]);
 }
 
+TEST_CASE("Kinematic sequences: a bending star keeps its labels where a frame joins two regions",
+          "[kinematic][sequence]")
+{
+  // The asymmetric star, its arms bent further in each frame (not an
+  // isometry: mu changes, and frames 1, 3 and 4 have one region fewer
+  // than the sequence-wide segmentation, their intervals joining two).
+  const RT::Soup soup = asymmetric_star();
+  std::vector<RT::Soup> poses(1, soup);
+  for(double b : {0.06, 0.12, 0.2, 0.3}) {
+    RT::Soup bent = soup;
+    for(Point& p : bent.points) p = Point(p.x(), p.y() + b * p.x() * p.x(), p.z() - 0.4 * b * p.x() * p.y());
+    poses.push_back(bent);
+  }
+  std::vector<Mesh> frames;
+  for(const RT::Soup& p : poses) frames.push_back(RT::soup_to_mesh<Mesh>(p));
+  const RS::Kinematic_sequence_result<Mesh> s = RS::kinematic_reeb_graph_sequence(frames);
+  const std::size_t n = soup.points.size(), regions = num_vertices(s.sequence.skeleton);
+  std::size_t joined = 0, best_gain = 0, worst = n;
+  for(std::size_t f = 0; f < frames.size(); ++f) {
+    // Labels by region (each frame region one label, the labelling before
+    // joined regions were cut) against the labels kept.
+    std::size_t by_region = 0, kept = 0;
+    for(std::size_t v = 0; v < n; ++v) {
+      by_region += s.frame_labels[f][s.frames[f].vertex_node[v]] == s.sequence.vertex_node[v] ? 1 : 0;
+      kept += s.vertex_labels(f)[v] == s.sequence.vertex_node[v] ? 1 : 0;
+    }
+    INFO("frame " << f << ": " << num_vertices(s.frames[f].skeleton) << " regions (sequence " << regions
+                  << "), labels kept " << kept << " of " << n << ", by region " << by_region);
+    CHECK(kept >= by_region);
+    CHECK(double(kept) == Approx(s.label_agreement(f) * double(n)));
+    joined += num_vertices(s.frames[f].skeleton) < regions ? 1 : 0;
+    best_gain = (std::max)(best_gain, kept - by_region);
+    worst = (std::min)(worst, kept);
+    // Every face's label is one of its vertices'.
+    const std::vector<std::size_t>& fl = s.face_labels(f);
+    REQUIRE(fl.size() == poses[f].triangles.size());
+    for(std::size_t i = 0; i < fl.size(); ++i) {
+      const auto& t = poses[f].triangles[i];
+      CHECK((fl[i] == s.vertex_labels(f)[t[0]] || fl[i] == s.vertex_labels(f)[t[1]] || fl[i] == s.vertex_labels(f)[t[2]]));
+    }
+  }
+  REQUIRE(joined >= 1); // the case this test is about
+  // Measured: 92.4 - 98.9 % kept (by region: 90.4 - 98.1 %); the frame that
+  // joins two arms' regions gains 4.8 % of the vertices.
+  CHECK(100 * best_gain >= 3 * n);
+  CHECK(1000 * worst >= 915 * n);
+
+  // The same sequence renumbered: the same fractions of vertices keep their labels.
+  std::vector<Mesh> renumbered;
+  for(const RT::Soup& p : poses) renumbered.push_back(RT::soup_to_mesh<Mesh>(RT::permute_soup(p, 17u).soup));
+  const RS::Kinematic_sequence_result<Mesh> r = RS::kinematic_reeb_graph_sequence(renumbered);
+  CHECK(num_vertices(r.sequence.skeleton) == regions);
+  for(std::size_t f = 0; f < frames.size(); ++f) CHECK(r.label_agreement(f) == Approx(s.label_agreement(f)).epsilon(1e-12));
+}
+
 TEST_CASE("Kinematic sequences: the warm start gives the cold answer", "[kinematic][sequence]")
 {
   // Frames: a pose, the same pose held (coordinates moved by 1e-11 of the
@@ -423,12 +478,13 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
                      << s.frame_feature_points[0].size() << ", " << s.frame_feature_points[f].size()
                      << " feature points; labels kept " << s.label_agreement(f));
     CHECK(10 * near >= 8 * s.frame_feature_points[0].size());
-    // The issue asks for 90 % in every frame; measured on the cat: 0.85 -
-    // 0.94 (median 0.89): in the poses that join two regions the
-    // sequence-wide segmentation separates (15 or 16 regions against 17),
-    // the vertices of one of them change label.  What is asserted is what
-    // the method holds, so that a regression shows.
-    CHECK(s.label_agreement(f) >= 0.84);
+    // The issue's goal: 90 % in every frame.  Measured: 0.904 - 0.957
+    // (median 0.922); before the joined regions were cut for their labels
+    // and the frames' levels and boundaries matched the sequence's vertex
+    // for vertex, 0.851 - 0.941 (median 0.880): the poses that join two
+    // regions the sequence-wide segmentation separates (15 or 16 regions
+    // against 17) gave the vertices of one of them the other's label.
+    CHECK(s.label_agreement(f) >= 0.90);
     agreement.push_back(s.label_agreement(f));
   }
   std::sort(agreement.begin(), agreement.end());
@@ -438,7 +494,7 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
                                      << " max " << agreement.back() << "; " << s.frame_feature_points[0].size()
                                      << " reference feature points, " << s.sequence.feature_points.size()
                                      << " kinematic ones, " << num_vertices(s.sequence.skeleton) << " regions");
-  CHECK(agreement[agreement.size() / 2] >= 0.87);
+  CHECK(agreement[agreement.size() / 2] >= 0.92);
   std::vector<double> sorted = rho;
   std::sort(sorted.begin(), sorted.end());
   const double median = 0.5 * (sorted[(sorted.size() - 1) / 2] + sorted[sorted.size() / 2]);

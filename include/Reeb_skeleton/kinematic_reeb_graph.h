@@ -159,8 +159,7 @@ template <class TriangleMesh, class FaceIndexMap>
 std::vector<std::size_t> face_labels(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
                                      const std::vector<std::size_t>& vertex_labels, FaceIndexMap face_index)
 {
-  std::vector<Index> rank(g.order.size());
-  for(std::size_t i = 0; i < g.order.size(); ++i) rank[std::size_t(g.order[i])] = Index(i);
+  const std::vector<Index> rank = sweep_ranks(g);
   const TriangleMesh& tm = mesh.mesh();
   std::vector<std::size_t> out(num_faces(tm), 0);
   for(auto f : faces(tm)) {
