@@ -384,7 +384,9 @@ TEST_CASE("Kinematic sequences: a bending star keeps its labels where a frame jo
   }
   REQUIRE(joined >= 1); // the case this test is about
   // Measured: 92.4 - 98.9 % kept (by region: 90.4 - 98.1 %); the frame that
-  // joins two arms' regions gains 4.8 % of the vertices.
+  // joins two arms' regions gains 4.8 % of the vertices.  Before (levels at
+  // the same quantiles, the same refinement step, labels by region): 80.5 -
+  // 98.0 %.
   CHECK(100 * best_gain >= 3 * n);
   CHECK(1000 * worst >= 915 * n);
 
