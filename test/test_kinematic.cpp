@@ -518,7 +518,9 @@ TEST_CASE("Kinematic Reeb graph: pose stability and consistent labels on the cat
   WARN("horse gallop: labels kept min " << horse_min << ", " << num_vertices(h.sequence.skeleton) << " regions");
   for(std::size_t f = 0; f < horse.size(); ++f) {
     INFO("horse frame " << names[f] << ": labels kept " << h.label_agreement(f));
-    CHECK(h.label_agreement(f) >= 0.9);
+    // The issue's goal is 90 %; measured 96.6 - 97.9 % (94.6 - 95.9 % before
+    // the frames' cuts followed the sequence's vertex for vertex).
+    CHECK(h.label_agreement(f) >= 0.96);
     CHECK(graph_components(h.frames[f].skeleton) == 1);
   }
   CHECK(h.frames[2].function == h.frames[6].function);
