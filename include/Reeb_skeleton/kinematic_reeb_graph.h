@@ -153,6 +153,26 @@ void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g
   assign_face_nodes(mesh, g, r);
 }
 
+/// Per face (by `face_index`), the label of the vertex that gives the face
+/// its node in `g` (its last vertex in the sweep order, `assign_face_nodes()`).
+template <class TriangleMesh, class FaceIndexMap>
+std::vector<std::size_t> face_labels(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
+                                     const std::vector<std::size_t>& vertex_labels, FaceIndexMap face_index)
+{
+  const std::vector<Index> rank = sweep_ranks(g);
+  const TriangleMesh& tm = mesh.mesh();
+  std::vector<std::size_t> out(num_faces(tm), 0);
+  for(auto f : faces(tm)) {
+    Index last = -1;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+      const Index i = mesh.index(v);
+      if(last == -1 || rank[i] > rank[last]) last = i;
+    }
+    out[get(face_index, f)] = vertex_labels[std::size_t(last)];
+  }
+  return out;
+}
+
 /// Per component, an estimate of the diameter under `distance`: the
 /// largest distance from the vertex farthest from its smallest vertex (a
 /// double sweep; exact on trees, within a factor 2 always).
@@ -208,29 +228,43 @@ std::vector<Index> persistent_feature_points(const std::vector<std::vector<Index
   return accepted;
 }
 
-/// The interval boundaries of the sequence-wide mu moved to the same
-/// quantiles of a frame's mu, per component: the frame is cut where the
-/// sequence is, whatever monotone change mu went through.
+/// The interval boundaries of the sequence-wide mu carried to a frame, per
+/// component: each boundary `L` of the sequence becomes the level `c` of the
+/// frame's mu whose sublevel set `{mu_f < c}` differs from the sequence's
+/// `{mean < L}` in the fewest vertices.  So the frame is cut where the
+/// sequence is, vertex for vertex as far as one level of the frame's own mu
+/// allows; the same quantile instead (the earlier rule) keeps the count
+/// below the level but not which vertices are there.  Ties go to the lowest
+/// such level; only values enter, so the choice does not depend on the
+/// vertex numbering.
 inline std::vector<std::vector<double> > transported_levels(const std::vector<std::vector<double> >& levels,
                                                             const std::vector<double>& mean,
                                                             const std::vector<double>& frame,
                                                             const std::vector<Index>& component, Index nc)
 {
-  std::vector<std::vector<double> > by_mean(static_cast<std::size_t>(nc)), by_frame(static_cast<std::size_t>(nc));
-  for(std::size_t v = 0; v < mean.size(); ++v)
-    by_mean[component[v]].push_back(mean[v]), by_frame[component[v]].push_back(frame[v]);
+  std::vector<std::vector<std::size_t> > members(static_cast<std::size_t>(nc));
+  for(std::size_t v = 0; v < mean.size(); ++v) members[component[v]].push_back(v);
   std::vector<std::vector<double> > out(static_cast<std::size_t>(nc));
   for(Index c = 0; c < nc && std::size_t(c) < levels.size(); ++c) {
-    std::vector<double>& a = by_mean[c];
-    std::vector<double>& b = by_frame[c];
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
+    std::vector<std::size_t>& m = members[c];
+    std::sort(m.begin(), m.end(), [&](std::size_t x, std::size_t y) { return frame[x] < frame[y]; });
     const std::vector<double>& l = levels[c];
     for(std::size_t k = 1; k + 1 < l.size(); ++k) {
-      // The rank of the level among the sequence's values; the frame's value of that rank.
-      const std::size_t rank = std::size_t(std::lower_bound(a.begin(), a.end(), l[k]) - a.begin());
-      if(rank == 0 || rank >= b.size()) continue;
-      out[c].push_back(0.5 * (b[rank - 1] + b[rank]));
+      // Sweep the frame's values upwards: the difference from {mean < L}
+      // drops by one at a vertex of that set and grows by one at another; a
+      // level can only sit between two distinct values.
+      long difference = 0;
+      for(std::size_t v : m) difference += mean[v] < l[k] ? 1 : 0;
+      long best = difference;
+      std::size_t below = 0; // vertices below the best level
+      for(std::size_t i = 0; i < m.size();) {
+        std::size_t j = i;
+        for(; j < m.size() && frame[m[j]] == frame[m[i]]; ++j) difference += mean[m[j]] < l[k] ? -1 : 1;
+        if(difference < best && j < m.size()) best = difference, below = j;
+        i = j;
+      }
+      if(below == 0) continue; // no level of the frame does better than none
+      out[c].push_back(0.5 * (frame[m[below - 1]] + frame[m[below]]));
     }
   }
   return out;
@@ -337,6 +371,12 @@ struct Kinematic_sequence_result
   /// overlaps most, matched one to one, or an extra label from
   /// `sequence.skeleton`'s node count up.
   std::vector<std::vector<std::size_t> > frame_labels;
+  /// Per frame, the label of every vertex (by vertex index) and of every face
+  /// (by face index): its node's label, except in a node that holds most of
+  /// two or more sequence-wide regions (the frame's intervals joined them),
+  /// whose vertices keep the label of those regions (`consistent_labels()`);
+  /// a face takes the label of the vertex that gives it its node.
+  std::vector<std::vector<std::size_t> > frame_vertex_labels, frame_face_labels;
   /// Labels in use: sequence-wide regions plus extra labels.
   std::size_t number_of_labels = 0;
   /// Seconds per stage of the sequence-wide part, and symbolic analyses of
@@ -350,23 +390,13 @@ struct Kinematic_sequence_result
   std::size_t cold_solves = 0, warm_solves = 0;
 
   /// The label of every vertex (by vertex index) in frame `f`.
-  std::vector<std::size_t> vertex_labels(std::size_t f) const
-  {
-    std::vector<std::size_t> out(frames[f].vertex_node.size());
-    for(std::size_t v = 0; v < out.size(); ++v) out[v] = frame_labels[f][frames[f].vertex_node[v]];
-    return out;
-  }
+  const std::vector<std::size_t>& vertex_labels(std::size_t f) const { return frame_vertex_labels[f]; }
   /// The label of every face (by face index) in frame `f`.
-  std::vector<std::size_t> face_labels(std::size_t f) const
-  {
-    std::vector<std::size_t> out(frames[f].face_node.size());
-    for(std::size_t i = 0; i < out.size(); ++i) out[i] = frame_labels[f][frames[f].face_node[i]];
-    return out;
-  }
+  const std::vector<std::size_t>& face_labels(std::size_t f) const { return frame_face_labels[f]; }
   /// The fraction of vertices whose label in frame `f` is their sequence-wide one.
   double label_agreement(std::size_t f) const
   {
-    const std::vector<std::size_t> l = vertex_labels(f);
+    const std::vector<std::size_t>& l = vertex_labels(f);
     std::size_t same = 0;
     for(std::size_t v = 0; v < l.size(); ++v) same += l[v] == sequence.vertex_node[v] ? 1 : 0;
     return l.empty() ? 1. : double(same) / double(l.size());
@@ -541,20 +571,20 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
 
   // The boundary refinement, consistent over the sequence: the sequence-wide
   // boundaries move to the deepest concavity of the mean K_min; each frame's
-  // boundary between the regions that carry the same two labels moves by the
-  // same candidate step (fewer if that is not a collar in the frame); the
-  // others find their own concavity.
-  auto label_frames = [&]() {
+  // boundary between the regions that carry the same two labels moves to the
+  // candidate level that best reproduces the sequence-wide move; the others
+  // find their own concavity.
+  auto label_frames = [&](std::vector<std::vector<std::size_t> >* vertex_labels) {
     std::vector<std::vector<std::size_t> > owners;
     std::vector<std::size_t> counts;
     for(std::size_t f = 0; f < nf; ++f)
       owners.emplace_back(graphs[f].owner.begin(), graphs[f].owner.end()), counts.push_back(graphs[f].nodes.size());
     return consistent_labels(std::vector<std::size_t>(sequence_graph.owner.begin(), sequence_graph.owner.end()),
-                             sequence_graph.nodes.size(), owners, counts, out.number_of_labels);
+                             sequence_graph.nodes.size(), owners, counts, out.number_of_labels, vertex_labels);
   };
   if(refine) {
     internal::Stage_timer timer(out.timings, progress);
-    const std::vector<std::vector<std::size_t> > labels = label_frames();
+    const std::vector<std::vector<std::size_t> > labels = label_frames(nullptr);
     const std::vector<internal::Boundary_move> moves =
       refinement.refine(mesh0.arrays(), mean_mu, mean_kmin, sequence_graph);
     timer.done("sequence_refinement");
@@ -566,7 +596,18 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
           if(std::size_t(m.lower) == a && std::size_t(m.upper) == b) return step = m.step, true;
         return false;
       };
-      refinement.refine(mesh[f]->arrays(), mu[f], mean_kmin, graphs[f], same_step);
+      // Such a boundary goes to the candidate level at which the frame
+      // agrees best with the sequence-wide refined segmentation: a vertex
+      // that changes node counts -1 if its sequence-wide region carries the
+      // label it moves to, +1 otherwise.  The same step in level units (the
+      // earlier rule) is not the same move once mu has changed.
+      auto disagreement = [&](Index lower, Index upper, const std::vector<Index>& band, bool up) {
+        const std::size_t to = labels[f][std::size_t(up ? lower : upper)];
+        long c = 0;
+        for(Index v : band) c += std::size_t(sequence_graph.owner[std::size_t(v)]) == to ? -1 : 1;
+        return c;
+      };
+      refinement.refine(mesh[f]->arrays(), mu[f], mean_kmin, graphs[f], same_step, disagreement);
       frame_timer.done("refinement");
     }
   }
@@ -582,7 +623,10 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
       for(Index v : points) rf.feature_points.push_back(mesh[f]->vertex(v));
       internal::finish_result(*mesh[f], graphs[f], rf);
     }
-    out.frame_labels = label_frames();
+    out.frame_labels = label_frames(&out.frame_vertex_labels);
+    for(std::size_t f = 0; f < nf; ++f)
+      out.frame_face_labels.push_back(
+        internal::face_labels(*mesh[f], graphs[f], out.frame_vertex_labels[f], out.frames[f].face_index_map));
     timer.done("output_and_labels");
   }
   out.symbolic_analyses = spectrum->number_of_analyses();
