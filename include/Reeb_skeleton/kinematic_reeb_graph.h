@@ -49,6 +49,17 @@ Extrema_rule kinematic_extrema_rule(const NamedParameters& np)
   return parameters::choose_parameter(parameters::get_parameter(np, internal_np::extrema_rule), Extrema_rule::literal);
 }
 
+// The crossing of the extrema by default: within epsilon (SPEC 1.2), the
+// rule this method's sequences and measurements were made with; the crossing
+// by caps (`extrema_crossing`, the other methods' default) was measured on
+// geodesic distances only (doc/shape_quality.md).
+template <class NamedParameters>
+Extrema_crossing kinematic_extrema_crossing(const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::extrema_crossing),
+                                      Extrema_crossing::epsilon_ball);
+}
+
 /// The boundary refinement named by `np`: `refinement_policy(np)`, or
 /// `Concave_boundary_refinement` with `boundary_window`, `boundary_levels`,
 /// `boundary_smoothing`, switched by `refine_boundaries` (default true).
@@ -311,7 +322,8 @@ Skeleton_result<TriangleMesh> kinematic_reeb_graph(const TriangleMesh& tm,
     return Crossed_extrema_features(choose_parameter(get_parameter(np, internal_np::epsilon), 0.05),
                                     choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
                                     internal::kinematic_extrema_rule(np),
-                                    choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
+                                    choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.),
+                                    internal::kinematic_extrema_crossing(np));
   };
   auto intervals = [&] {
     return Interval_graph(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
@@ -461,7 +473,8 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   const Crossed_extrema_features features(epsilon,
                                           choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
                                           internal::kinematic_extrema_rule(np),
-                                          choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.));
+                                          choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.),
+                                          internal::kinematic_extrema_crossing(np));
   const Mean_diffusion_eccentricity mapping;
   const Interval_graph builder(choose_parameter(get_parameter(np, internal_np::number_of_intervals), std::size_t(16)));
   const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), true);
