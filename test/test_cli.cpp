@@ -355,6 +355,11 @@ TEST_CASE("cli: the kinematic method on a sequence, the diffusion distance, --fu
   CHECK(k.err.find("frames") != std::string::npos);     // and the frames
   const nlohmann::json j = nlohmann::json::parse(slurp(d + "/k.json"));
   CHECK(j["parameters"]["eigenpairs"] == 40);
+  // The parameters are the sequence's own (kinematic_reeb_graph.h), not the other methods' defaults.
+  CHECK(j["parameters"]["extrema"] == "literal");
+  CHECK(j["parameters"]["extrema_crossing"] == "ball");
+  CHECK(j["parameters"]["connected_parts"] == false);
+  CHECK(j["parameters"]["merge_parts"] == false);
   CHECK(j["cycles"]["count"] == 1);
   REQUIRE(j["frames"].size() == 2);
   for(const auto& f : j["frames"]) {
@@ -381,6 +386,14 @@ TEST_CASE("cli: the kinematic method on a sequence, the diffusion distance, --fu
   CHECK(run("'" + torus + "' --method kinematic --distance dijkstra").code == 2);
   CHECK(run("'" + torus + "' --method kinematic --eigenpairs 1").code == 2);
   CHECK(run("'" + torus + "' --json '" + torus + "' --method kinematic").code == 2);
+  // The crossed extrema's rules reach the sequence and its JSON; options it has no use for are named.
+  const Run asked = run("'" + torus + "' --method kinematic --eigenpairs 20 --extrema persistent --extrema-crossing cap "
+                        "--merge-parts --json " + d + "/asked.json");
+  REQUIRE(asked.code == 0);
+  const nlohmann::json a = nlohmann::json::parse(slurp(d + "/asked.json"));
+  CHECK(a["parameters"]["extrema"] == "persistent");
+  CHECK(a["parameters"]["extrema_crossing"] == "cap");
+  CHECK(asked.err.find("--merge-parts is ignored") != std::string::npos);
 
   // The diffusion distance and the interval graph in Tierny's method; --function for it too.
   const Run t = run("'" + torus + "' --distance diffusion --eigenpairs 40 --graph intervals --no-refine --function " +

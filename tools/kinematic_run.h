@@ -46,6 +46,8 @@ Reeb_skeleton::Skeleton_result<Mesh> run_kinematic(const Options& o, const Compo
     for(const std::string& w : RS::IO::read_mesh(o.meshes[f], meshes[f]).warnings) warn(o.meshes[f] + ": " + w);
   const auto np = RS::parameters::number_of_eigenpairs(o.eigenpairs)
                     .epsilon(o.epsilon)
+                    .extrema_rule(c.extrema)
+                    .extrema_crossing(c.crossing)
                     .refine_boundaries(c.refine == 1)
                     .progress(progress);
   RS::Kinematic_sequence_result<Mesh> s = RS::kinematic_reeb_graph_sequence(meshes, np);

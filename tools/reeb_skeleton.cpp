@@ -128,6 +128,15 @@ Composition composition_of(const Options& o)
   c.connected_parts = o.connected_parts;
   c.merge_parts = o.merge_parts, c.minimum_part_area = o.minimum_part_area;
   c.merge_rule = o.merge_rule == "events" ? RS::Merge_rule::events : RS::Merge_rule::branches;
+  if(c.method == "kinematic") {
+    // What kinematic_reeb_graph_sequence runs (kinematic_reeb_graph.h): the
+    // paper's extrema and crossing unless asked for, each frame's regions as
+    // its interval graph gives them (no clean-up, no merge of parts), so that
+    // the JSON's parameters are those of the run.
+    if(!o.was_given("--extrema")) c.extrema = RS::Extrema_rule::literal;
+    if(!o.was_given("--extrema-crossing")) c.crossing = RS::Extrema_crossing::epsilon_ball;
+    c.connected_parts = false, c.merge_parts = false;
+  }
   return c.resolved();
 }
 
@@ -153,6 +162,9 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
   if(c.method == "kinematic") {
     note("--cutoff", "kinematic refines its boundaries at concavities, not at constrictions");
     note("--concavity", "kinematic refines its boundaries at concavities, not at constrictions");
+    note("--constriction-rule", "kinematic refines its boundaries at concavities, not at constrictions");
+    for(const char* option : {"--connected-parts", "--merge-parts", "--minimum-part-area", "--merge-rule"})
+      note(option, "kinematic labels each frame's regions as its interval graph gives them");
   }
   if(!c.refine && c.method != "kinematic") {
     note("--cutoff", "the skeleton is not refined at constrictions (see --refine)");
