@@ -45,22 +45,33 @@ struct No_feature_points
 
 namespace internal {
 
-/// Face -> node: the node of the face's vertex swept last (the face lies
-/// inside the swept region from that step on).
-template <class TriangleMesh, class Result>
-void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Result& r)
+/// Per face (by `face_index`), its vertex swept last in `g`: the face lies
+/// inside the swept region from that step on, so it takes that vertex's node
+/// (`assign_face_nodes`) or label (the kinematic sequence's frames).
+template <class TriangleMesh, class FaceIndexMap>
+std::vector<Index> last_swept_vertices(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
+                                       FaceIndexMap face_index)
 {
   const std::vector<Index> rank = sweep_ranks(g);
   const TriangleMesh& tm = mesh.mesh();
-  r.face_node.assign(num_faces(tm), 0);
+  std::vector<Index> last(num_faces(tm), -1);
   for(auto f : faces(tm)) {
-    Index last = -1;
+    Index& l = last[std::size_t(get(face_index, f))];
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
       const Index i = mesh.index(v);
-      if(last == -1 || rank[i] > rank[last]) last = i;
+      if(l == -1 || rank[i] > rank[l]) l = i;
     }
-    r.face_node[get(r.face_index_map, f)] = r.vertex_node[last];
   }
+  return last;
+}
+
+/// Face -> node: the node of the face's vertex swept last.
+template <class TriangleMesh, class Result>
+void assign_face_nodes(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g, Result& r)
+{
+  const std::vector<Index> last = last_swept_vertices(mesh, g, r.face_index_map);
+  r.face_node.resize(last.size());
+  for(std::size_t f = 0; f < last.size(); ++f) r.face_node[f] = r.vertex_node[std::size_t(last[f])];
 }
 
 /// The builder's sweep order, which every later stage reads, is a permutation

@@ -165,22 +165,14 @@ void finish_result(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g
 }
 
 /// Per face (by `face_index`), the label of the vertex that gives the face
-/// its node in `g` (its last vertex in the sweep order, `assign_face_nodes()`).
+/// its node in `g` (`last_swept_vertices()`).
 template <class TriangleMesh, class FaceIndexMap>
 std::vector<std::size_t> face_labels(const Indexed_mesh<TriangleMesh>& mesh, const Region_graph& g,
                                      const std::vector<std::size_t>& vertex_labels, FaceIndexMap face_index)
 {
-  const std::vector<Index> rank = sweep_ranks(g);
-  const TriangleMesh& tm = mesh.mesh();
-  std::vector<std::size_t> out(num_faces(tm), 0);
-  for(auto f : faces(tm)) {
-    Index last = -1;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
-      const Index i = mesh.index(v);
-      if(last == -1 || rank[i] > rank[last]) last = i;
-    }
-    out[get(face_index, f)] = vertex_labels[std::size_t(last)];
-  }
+  const std::vector<Index> last = last_swept_vertices(mesh, g, face_index);
+  std::vector<std::size_t> out(last.size());
+  for(std::size_t f = 0; f < last.size(); ++f) out[f] = vertex_labels[std::size_t(last[f])];
   return out;
 }
 
