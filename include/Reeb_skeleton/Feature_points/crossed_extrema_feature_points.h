@@ -544,18 +544,23 @@ inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, con
 {
   typedef Mesh_arrays::index index;
   const std::size_t n = std::size_t(a.number_of_real_vertices);
-  std::vector<char> in_e2(n, 0);
-  for(index v : e2) in_e2[std::size_t(v)] = 1;
+  std::vector<index> slot(n, -1); // position in e2
+  for(std::size_t k = 0; k < e2.size(); ++k) slot[std::size_t(e2[k])] = index(k);
   Extremum_caps caps1(a, fg1), caps2(a, fg2);
+  // Caps nest (a younger extremum's lies in an elder's), so one e2's cap can
+  // be asked for by several e1: each is flooded once.
+  std::vector<std::vector<index> > cap2(e2.size());
+  std::vector<char> flooded2(e2.size(), 0);
   std::vector<index> out;
   for(std::size_t i = 0; i < e1.size(); ++i) {
     if(crossed[i]) continue;
     const std::vector<index> cap1 = caps1.cap(e1[i]);
     bool both = false;
     for(index w : cap1) {
-      if(!in_e2[std::size_t(w)]) continue;
-      for(index u : caps2.cap(w))
-        if(u == e1[i]) { both = true; break; }
+      const index k = slot[std::size_t(w)];
+      if(k < 0) continue;
+      if(!flooded2[std::size_t(k)]) cap2[std::size_t(k)] = caps2.cap(w), flooded2[std::size_t(k)] = 1;
+      both = std::find(cap2[std::size_t(k)].begin(), cap2[std::size_t(k)].end(), e1[i]) != cap2[std::size_t(k)].end();
       if(both) break;
     }
     if(both) out.push_back(e1[i]);
