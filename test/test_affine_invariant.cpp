@@ -170,8 +170,24 @@ TEST_CASE("cycles of the ring expansion graph equal the genus", "[affine][topolo
     INFO("genus " << sh.second);
     const auto r = RS::affine_invariant_skeleton(m);
     CHECK(RS::number_of_independent_cycles(r.skeleton) == sh.second);
-    // Smooth surfaces have no Tailor region: one root starts the rings.
-    CHECK(shape_of(m, r).count(RS::Node_kind::root) == 1);
+    if(sh.second < 3) {
+      // Tori of revolution (and the double torus) have no end that is a cap
+      // at the Tailor radii: one root starts the rings.
+      CHECK(shape_of(m, r).count(RS::Node_kind::root) == 1);
+    } else {
+      // The chain of three tori is long (x) against its width: at the
+      // largest radius (0.18 of the reference length) each of its two ends
+      // is a cap, and the rings start there, one end each.
+      REQUIRE(r.feature_points.size() == 2);
+      const auto box = CGAL::Polygon_mesh_processing::bbox(m);
+      int low = 0, high = 0;
+      for(Vertex v : r.feature_points) {
+        const double x = (m.point(v).x() - box.xmin()) / (box.xmax() - box.xmin());
+        low += x < 0.1, high += x > 0.9;
+      }
+      CHECK(low == 1);
+      CHECK(high == 1);
+    }
     // From Tierny's feature points, and with the engine's raw events.
     const auto c = RS::affine_invariant_skeleton(m, crossed());
     CHECK(RS::number_of_independent_cycles(c.skeleton) == sh.second);
@@ -237,6 +253,41 @@ TEST_CASE("with fixed feature points the ring graph is invariant under affine ma
       CHECK(worst < 1e-9);
     }
   }
+}
+
+TEST_CASE("the merge of parts counts vertices and edges: an affine map changes no merge", "[affine][invariance]")
+{
+  // Areas and boundary lengths change under a shear; with them a merge of
+  // parts could flip (it did on the cat, from the feature points of larger
+  // Tailor radii: 11 nodes, 10 after the third map).  The method measures
+  // parts by counts (Part_measure::combinatorial), as its rings are.
+  Mesh cat;
+  RS::IO::read_mesh(std::string(REEB_SKELETON_DATA_DIR) + "/cat.off", cat);
+  const std::vector<Mesh> meshes = {cat, mesh_of(T::star(5, 48))};
+  const std::vector<std::pair<T::Matrix_3, K::Vector_3> > maps = {
+    {T::shear_matrix(0.9, -0.4, 1.3), K::Vector_3(0., 0., 0.)},
+    {250. * (T::random_rotation(2) * T::shear_matrix(-1.1, 0.6, 0.7)), K::Vector_3(-1e3, 2e2, 5.)}};
+  for(const std::vector<double>& radii : {std::vector<double>{0.06, 0.12, 0.18}, std::vector<double>{0.06, 0.09, 0.12}})
+    for(std::size_t i = 0; i < meshes.size(); ++i) {
+      const Mesh& m = meshes[i];
+      const std::vector<Vertex> points = RS::affine_invariant_skeleton(m, RS::parameters::tailor_radii(radii)).feature_points;
+      REQUIRE(!points.empty());
+      const auto before = RS::affine_invariant_skeleton(m, fixed_points(points));
+      // The merge ran: it joined parts (the cat has more nodes without it).
+      if(i == 0)
+        CHECK(num_vertices(before.skeleton) <
+              num_vertices(RS::affine_invariant_skeleton(m, fixed_points(points).merge_parts(false)).skeleton));
+      for(const auto& map : maps) {
+        Mesh moved = m;
+        T::apply_affine(moved, map.first, map.second);
+        const auto after = RS::affine_invariant_skeleton(moved, fixed_points(points));
+        INFO("mesh " << i << ", radii up to " << radii.back() << ": before " << shape_of(m, before) << ", after "
+                     << shape_of(moved, after));
+        CHECK(shape_of(moved, after) == shape_of(m, before));
+        CHECK(after.vertex_node == before.vertex_node);
+        CHECK(after.face_node == before.face_node);
+      }
+    }
 }
 
 TEST_CASE("the ring graph does not depend on the numbering of the vertices", "[affine][invariance]")

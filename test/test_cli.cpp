@@ -228,7 +228,7 @@ TEST_CASE("cli: the paper's literal rules and the new defaults by name", "[cli][
   CHECK(jc["parameters"]["radii"] == nlohmann::json({0.01, 0.02, 0.04}));
   const Run discs = run("'" + cat + "' --quiet --method mortara --json " + d + "/r.json");
   REQUIRE(discs.code == 0);
-  CHECK(nlohmann::json::parse(slurp(d + "/r.json"))["parameters"]["radii"] == nlohmann::json({0.06, 0.09, 0.12}));
+  CHECK(nlohmann::json::parse(slurp(d + "/r.json"))["parameters"]["radii"] == nlohmann::json({0.06, 0.12, 0.18}));
 
   // Options the composition does not use are noted, contradictions and unknown rules are usage errors.
   const Run ignored = run("'" + torus + "' --quiet --method mortara --extrema literal --constriction-rule concavity");

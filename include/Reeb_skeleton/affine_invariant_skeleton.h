@@ -90,7 +90,7 @@ make_fixed_feature_points(const VertexRange& points)
 ///     high-curvature caps of each radius, united) or `components` (components of the largest angle over the
 ///     radii above the threshold, as in the paper)} \cgalParamDefault{`Feature_region_rule::scale_discs`} \cgalParamNEnd
 ///   \cgalParamNBegin{tailor_radii} \cgalParamDescription{radii of the Tailor curvature, fractions of the mesh's
-///     reference length} \cgalParamDefault{{0.06, 0.09, 0.12} with `scale_discs`,
+///     reference length} \cgalParamDefault{{0.06, 0.12, 0.18} with `scale_discs`,
 ///     `Tailor_curvature::default_radii()` {0.01, 0.02, 0.04} with `components`} \cgalParamNEnd
 ///   \cgalParamNBegin{curvature_threshold} \cgalParamDescription{a vertex is of high curvature when its Tailor
 ///     angle exceeds it at one radius at least} \cgalParamDefault{0.75 pi} \cgalParamNEnd
@@ -102,6 +102,11 @@ make_fixed_feature_points(const VertexRange& points)
 ///     dual Reeb graph of the same function)} \cgalParamDefault{`Ring_expansion_graph()`} \cgalParamNEnd
 ///   \cgalParamNBegin{refine_constrictions} \cgalParamDescription{subdivide the nodes at constrictions as in the
 ///     enhanced topological skeleton, with `cutoff_frequency` and `curvature_policy`} \cgalParamDefault{`false`} \cgalParamNEnd
+///   \cgalParamNBegin{merge_measure} \cgalParamDescription{how the merge of parts measures parts and
+///     boundaries, a `Part_measure`: by vertex and edge counts, so that an affine map changes no merge, as it
+///     changes no ring} \cgalParamDefault{`Part_measure::combinatorial`} \cgalParamNEnd
+///   \cgalParamNBegin{connected_parts, merge_parts, minimum_part_area, merge_rule, merge_continuation_ratio}
+///     \cgalParamDescription{as in `compose_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_policy, mapping_policy, vertex_function_map, vertex_point_map, geom_traits, progress}
 ///     \cgalParamDescription{as in `enhanced_topological_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map, face_node_map, vertex_function_output_map, feature_points_output_iterator}
@@ -145,7 +150,10 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
       parameters::choose_parameter(parameters::get_parameter(np, internal_np::feature_region_rule),
                                    Feature_region_rule::scale_discs));
   };
-  return internal::compose_method<Ring_distance>(tm, tailor, Ring_expansion_graph(), false, np);
+  // Parts are merged by vertex and edge counts: areas and lengths change
+  // under an affine map, and the merges with them (test_affine_invariant).
+  return internal::compose_method<Ring_distance>(tm, tailor, Ring_expansion_graph(), false, np,
+                                                 Part_measure::combinatorial);
 }
 
 } // namespace Reeb_skeleton

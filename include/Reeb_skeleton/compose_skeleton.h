@@ -134,13 +134,16 @@ void write_outputs(const Indexed_mesh<TriangleMesh>& mesh, const Result& r, cons
     for(auto v : r.feature_points) *out++ = v;
 }
 
-/// `merge_parts()` on the region graph of `r`, with `minimum_part_area` from
-/// `np`; the constrictions follow (one whose two sides were merged no longer
+/// `merge_parts()` on the region graph of `r`, with `minimum_part_area`,
+/// `merge_rule`, `merge_continuation_ratio` and `merge_measure` from `np`
+/// (`measure` when it names none: the method's own); the constrictions follow (one whose two sides were merged no longer
 /// separates parts and is dropped).
 template <class Result, class NamedParameters>
-void merge_result_parts(const Mesh_arrays& a, Region_graph& g, Result& r, const NamedParameters& np)
+void merge_result_parts(const Mesh_arrays& a, Region_graph& g, Result& r, const NamedParameters& np,
+                        Part_measure measure)
 {
   Merge_parts_options options;
+  options.measure = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_measure), measure);
   options.minimum_part_area = parameters::choose_parameter(parameters::get_parameter(np, internal_np::minimum_part_area),
                                                           options.minimum_part_area);
   options.rule = parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_rule), options.rule);
@@ -167,7 +170,8 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
                                          const MappingPolicy& mapping, const GraphBuilder& builder,
                                          const Refinement& refinement, const Distance& distance,
                                          const NamedParameters& np, Stage_timer& timer,
-                                         Skeleton_result<TriangleMesh>& r, bool merge_by_default = true)
+                                         Skeleton_result<TriangleMesh>& r, bool merge_by_default = true,
+                                         Part_measure measure_by_default = Part_measure::geometric)
 {
   r.vertex_index_map = CGAL::get_initialized_vertex_index_map(mesh.mesh());
   r.face_index_map = CGAL::get_initialized_face_index_map(mesh.mesh());
@@ -216,12 +220,13 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   // Parts whose boundary is neither a constriction nor an event, or tiny, are merged (merge_parts.h).
   const bool merge =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::merge_parts), merge_by_default);
-  if(merge) merge_result_parts(mesh.arrays(), g, r, np);
+  if(merge) merge_result_parts(mesh.arrays(), g, r, np, measure_by_default);
   else if(has_parameter<NamedParameters, internal_np::minimum_part_area_t>() ||
+          has_parameter<NamedParameters, internal_np::merge_measure_t>() ||
           has_parameter<NamedParameters, internal_np::merge_rule_t>() ||
           has_parameter<NamedParameters, internal_np::merge_continuation_ratio_t>())
-    throw Bad_input(Input_problem::invalid_parameter, "minimum_part_area, merge_rule and merge_continuation_ratio "
-                                                      "are used by the merge of parts only, which is off "
+    throw Bad_input(Input_problem::invalid_parameter, "minimum_part_area, merge_rule, merge_continuation_ratio and "
+                                                      "merge_measure are used by the merge of parts only, which is off "
                                                       "(merge_parts(false))");
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
@@ -278,6 +283,9 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///   \cgalParamNBegin{merge_continuation_ratio} \cgalParamDescription{with `Merge_rule::branches`: how much
 ///     longer (>= 1) the continuing branch's boundary is than every other branch's} \cgalParamDefault{1.5}
 ///     \cgalParamNEnd
+///   \cgalParamNBegin{merge_measure} \cgalParamDescription{with `merge_parts`: a `Part_measure`, areas and edge
+///     lengths (`geometric`) or vertex and edge counts (`combinatorial`, unchanged by affine maps)}
+///     \cgalParamDefault{`Part_measure::geometric`; `combinatorial` in `affine_invariant_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

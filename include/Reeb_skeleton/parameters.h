@@ -107,6 +107,7 @@
   X(minimum_part_area_t, minimum_part_area, minimum_part_area)                    \
   X(merge_rule_t, merge_rule, merge_rule)                                         \
   X(merge_continuation_ratio_t, merge_continuation_ratio, merge_continuation_ratio) \
+  X(merge_measure_t, merge_measure, merge_measure)                                \
   X(tailor_sampling_t, tailor_sampling, tailor_sampling)                          \
   X(feature_region_rule_t, feature_region_rule, feature_region_rule)
 

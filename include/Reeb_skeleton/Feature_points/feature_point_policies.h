@@ -106,10 +106,12 @@ class Curvature_region_features
 
 public:
   /// Radii of the `scale_discs` rule, relative to the reference length of
-  /// `Tailor_curvature`: {0.06, 0.09, 0.12}, about the thickness of the
-  /// limbs of articulated shapes (doc/shape_quality.md; why not
-  /// {0.06, 0.12, 0.18}, which also sees blunt ends: same page).
-  static std::vector<double> default_disc_radii() { return {0.06, 0.09, 0.12}; }
+  /// `Tailor_curvature`: {0.06, 0.12, 0.18}.  The two smaller are about the
+  /// thickness of the limbs of articulated shapes; the largest sees the
+  /// blunt ends (a head, an octopus' mantle, a forearm) as caps, and the
+  /// two ends of a long body too (doc/shape_quality.md, chosen on the
+  /// tuning split).
+  static std::vector<double> default_disc_radii() { return {0.06, 0.12, 0.18}; }
 
   /// Tailor curvature at `relative_radii` (fractions of the mesh's reference
   /// length; empty: the rule's default), regions above `threshold` (default

@@ -55,6 +55,21 @@ enum class Merge_rule {
 };
 
 /// \ingroup PkgReebSkeletonSegmentation
+/// How `merge_parts()` measures the size of a part and the length of the
+/// boundary between two parts (named parameter `merge_measure`).
+enum class Part_measure {
+  /// The area of the faces around its vertices and the length of the mesh
+  /// edges between the parts: the surface's own metric.
+  geometric,
+  /// The number of its vertices and of the mesh edges between the parts.
+  /// Invariant under every map that keeps the connectivity, affine maps
+  /// included, as the ring expansion's rings are: the default of
+  /// `affine_invariant_skeleton()`, whose graph a shear must not change
+  /// (areas and lengths do change under a shear, and with them merges).
+  combinatorial
+};
+
+/// \ingroup PkgReebSkeletonSegmentation
 /// What `merge_parts()` merges.
 struct Merge_parts_options
 {
@@ -67,6 +82,8 @@ struct Merge_parts_options
   /// boundary; in [0, 1), 0 merges only across boundaries that are neither a
   /// constriction nor a topological event.
   double minimum_part_area = 0.05;
+  /// How areas and boundary lengths are measured.
+  Part_measure measure = Part_measure::geometric;
 };
 
 namespace internal {
@@ -122,6 +139,8 @@ inline Node_kind merged_kind(const std::vector<Node_kind>& kinds, std::size_t de
 ///   `Merge_rule::branches` an event arc to the branch that continues the
 ///   node (see `Merge_rule`) is no event,
 /// - or `p`'s area is below `options.minimum_part_area` times `q`'s.
+/// Areas and lengths are those of `options.measure` (with
+/// `Part_measure::combinatorial`, vertex and edge counts).
 /// No merge removes a leaf of the graph (a leaf is merged only into a node of
 /// degree 2, which then is the leaf), and a terminal or boundary node is
 /// merged only when the result is still a leaf (the ends keep their kind).
@@ -186,7 +205,9 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
     order.resize(g.owner.size());
     std::iota(order.begin(), order.end(), index(0));
   }
-  const std::vector<double> vertex_area = internal::vertex_areas(a);
+  const bool counts = options.measure == Part_measure::combinatorial;
+  const std::vector<double> vertex_area =
+    counts ? std::vector<double>(std::size_t(a.number_of_real_vertices), 1.) : internal::vertex_areas(a);
   std::vector<double> area(std::size_t(n), 0.);
   for(index v : order) {
     const index p = g.owner[std::size_t(v)];
@@ -195,7 +216,7 @@ inline std::vector<Index> merge_parts(const Mesh_arrays& a, Region_graph& g,
       const index u = a.target[*h];
       if(a.is_virtual(u) || g.owner[std::size_t(u)] == p) continue;
       const auto it = links.find(key(p, g.owner[std::size_t(u)]));
-      if(it != links.end()) it->second.length += 0.5 * a.length[std::size_t(*h >> 1)];
+      if(it != links.end()) it->second.length += 0.5 * (counts ? 1. : a.length[std::size_t(*h >> 1)]);
     }
   }
 

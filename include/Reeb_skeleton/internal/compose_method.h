@@ -80,7 +80,8 @@ template <template <class> class DefaultDistance, class TriangleMesh, class Defa
           class DefaultBuilder, class NamedParameters>
 Skeleton_result<TriangleMesh> compose_method(const TriangleMesh& tm, DefaultFeatures&& default_features,
                                              const DefaultBuilder& default_builder, bool refine_by_default,
-                                             const NamedParameters& np)
+                                             const NamedParameters& np,
+                                             Part_measure measure_by_default = Part_measure::geometric)
 {
   typedef NamedParameters NP;
   constexpr bool user_function = has_parameter<NP, internal_np::vertex_function_map_t>();
@@ -108,7 +109,7 @@ Skeleton_result<TriangleMesh> compose_method(const TriangleMesh& tm, DefaultFeat
         with_policy<internal_np::graph_builder_t>(np, [&] { return default_builder; }, [&](const auto& gb) {
           with_refinement(np, refine_by_default, [&](const auto& rp) {
             with_distance<DefaultDistance>(mesh, np, [&](const auto& d) {
-              compose_on(mesh, fp, mp, gb, rp, d, np, timer, r);
+              compose_on(mesh, fp, mp, gb, rp, d, np, timer, r, true, measure_by_default);
               return 0;
             });
             return 0;
