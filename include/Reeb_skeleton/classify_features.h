@@ -121,7 +121,8 @@ auto classify_features(const TriangleMesh& tm, const NamedParameters& np = param
   const internal::Triangle_arrays& t = invariants.triangles();
   result.unit_length = invariants.embedding().unit / a.scale;
   result.radii = invariants.radii();
-  const internal::Feature_classifier classifier(a, t, invariants.samples(), invariants.embedding(), options);
+  const internal::Feature_classifier classifier(a, t, invariants.samples(), invariants.relative_radii(),
+                                                invariants.embedding(), options);
   const internal::Index_classification c = classifier.run();
   timer.done("regions and classification");
 

@@ -14,6 +14,7 @@
 #include <Reeb_skeleton/Features/internal/face_sets.h>
 #include <Reeb_skeleton/Features/internal/region_shape.h>
 #include <Reeb_skeleton/exceptions.h>
+#include <Reeb_skeleton/internal/Graph_distances.h>
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,28 @@ inline const char* to_string(Feature_kind k)
 }
 
 /// \ingroup PkgReebSkeletonFeatures
+/// Which vertices the filter R1 lets seed and extend the ridges and valleys
+/// (`Feature_classification_options::response_rule`; the prongs always use
+/// `any_radius`: a limb is a blend, its tube responds like one).
+enum class Feature_response_rule {
+  /// Lai et al.'s filter: a vertex is strong when `d_min / r < strong_ratio`
+  /// at some radius, weak when below `weak_ratio` at some radius.  Blends of
+  /// a radius below about `w` respond like creases (fandisk's fillets).
+  any_radius,
+  /// Creases and the disks they cut.  A seed responds at the *smallest*
+  /// radius, `d_min / r < crease_ratio` there: a sharp edge's response does
+  /// not fade as r shrinks (the disk stops at the edge whatever r), while a
+  /// blend of radius rho fades as r shrinks towards rho (on rocker_arm and
+  /// fandisk the ratio of the fillets rises by 0.1 - 0.3 from the largest
+  /// radius to the smallest; the creases' stays below 0.4 there).  A vertex
+  /// is weak when `d_min / r < weak_ratio` at a radius r and a seed lies
+  /// within r of it (edge-path distance): its disk is cut by that crease,
+  /// not bent by a blend.  (Not "below at every radius": at radii above
+  /// about w a disk crosses a crease and its ratio rises, as on `block`.)
+  crease_reach
+};
+
+/// \ingroup PkgReebSkeletonFeatures
 /// Thresholds and sizes of the feature classification, each a named
 /// parameter of `classify_features()` (same name) with a documented default.
 struct Feature_classification_options
@@ -60,6 +83,15 @@ struct Feature_classification_options
   /// concave sharp edges in valleys 74 % instead of 30 % on the rocker arm,
   /// the same coverage of the block's sharp edges).
   double weak_ratio = 0.75;
+  /// How strong and weak vertices are chosen for the ridges and valleys
+  /// (`Feature_response_rule`); `any_radius` is the former rule.
+  Feature_response_rule response_rule = Feature_response_rule::crease_reach;
+  /// `crease_reach`: a seed has `d_min / r` below this at the smallest
+  /// radius; with d_min / r = 1 / sqrt(1 + w^2 / rho^2) on a blend of radius
+  /// rho, it lies on a blend of radius below about 0.44 w (0.4 / sqrt(1 -
+  /// 0.4^2)) at the finest scale.  At most `strong_ratio`.  Chosen on `rocker_arm` and procedural
+  /// filleted shapes (doc/feature_classification.md).
+  double crease_ratio = 0.4;
   /// R3: `f_com > round_compactness / (4 pi)` (at the largest radius) marks a round top.
   double round_compactness = 0.9;
   /// Rings of the morphological closing of the weak set.
@@ -102,6 +134,9 @@ inline void check_classification_options(const Feature_classification_options& o
   auto bad = [](const std::string& what) { throw Bad_input(Input_problem::invalid_parameter, what); };
   if(!(o.strong_ratio > 0. && o.strong_ratio <= o.weak_ratio && o.weak_ratio <= 1.))
     bad("need 0 < strong_ratio <= weak_ratio <= 1");
+  if(!(o.crease_ratio > 0. && o.crease_ratio <= o.strong_ratio)) bad("need 0 < crease_ratio <= strong_ratio");
+  if(o.response_rule != Feature_response_rule::any_radius && o.response_rule != Feature_response_rule::crease_reach)
+    bad("response_rule is not a Feature_response_rule");
   if(!(o.round_compactness > 0. && o.round_compactness <= 1.)) bad("round_compactness must lie in (0, 1]");
   if(!(o.min_region_area >= 0.) || !std::isfinite(o.min_region_area)) bad("min_region_area must be >= 0");
   if(!(o.ridge_skeleton_ratio >= 0.) || !std::isfinite(o.ridge_skeleton_ratio)) bad("ridge_skeleton_ratio must be >= 0");
@@ -137,11 +172,14 @@ class Feature_classifier
 public:
   typedef Mesh_arrays::index index;
 
+  /// `relative_radii[k]`: the radius of `samples[k]`, relative to `e.unit`.
   Feature_classifier(const Mesh_arrays& a, const Triangle_arrays& t,
-                     const std::vector<std::vector<Integral_invariant_sample> >& samples, const Fs_embedding& e,
+                     const std::vector<std::vector<Integral_invariant_sample> >& samples,
+                     const std::vector<double>& relative_radii, const Fs_embedding& e,
                      const Feature_classification_options& o)
-    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit)
+    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit), samples_(samples)
   {
+    for(double r : relative_radii) radii_.push_back(r * e.unit);
     const double unit = e.unit;
     area_.resize(t.number_of_faces());
     for(index f = 0; f < t.number_of_faces(); ++f) area_[f] = rank_.area(a, f);
@@ -169,7 +207,7 @@ public:
     out.response = ratio_;
     // Multi-scale prongs: the faces of the prongs fixed at some scale.
     std::vector<Face_set> fixed_prongs = multiscale_prongs();
-    Face_set selected = feature_faces(o_.weak_ratio);
+    Face_set selected = feature_faces(o_.weak_ratio, o_.response_rule);
     Face_set taken(t_.number_of_faces(), 0);
     for(const Face_set& p : fixed_prongs) {
       std::vector<index> faces;
@@ -201,13 +239,17 @@ public:
 
   /// Faces of the feature regions for a weak threshold: the paper's filter,
   /// closing, hysteresis, cleaning and hole filling.
-  Face_set feature_faces(double weak_ratio) const
+  Face_set feature_faces(double weak_ratio, Feature_response_rule rule = Feature_response_rule::any_radius) const
   {
     const index n = t_.number_of_vertices;
     std::vector<char> strong(n), weak(n);
-    for(index v = 0; v < n; ++v) {
-      strong[v] = ratio_[v] < (std::min)(o_.strong_ratio, weak_ratio);
-      weak[v] = ratio_[v] < weak_ratio;
+    if(rule == Feature_response_rule::crease_reach) {
+      crease_responses(weak_ratio, strong, weak);
+    } else {
+      for(index v = 0; v < n; ++v) {
+        strong[v] = ratio_[v] < (std::min)(o_.strong_ratio, weak_ratio);
+        weak[v] = ratio_[v] < weak_ratio;
+      }
     }
     const Face_set s = faces_from_vertices(t_, strong);
     Face_set w = faces_from_vertices(t_, weak);
@@ -219,6 +261,29 @@ public:
   }
 
 private:
+  /// `Feature_response_rule::crease_reach`: seeds below `crease_ratio` at
+  /// the smallest radius; weak vertices below `weak_ratio` at a radius within which
+  /// a seed lies.  Edge-path distances (they overestimate the surface's by
+  /// a few percent: the band is a little narrower, never wider).
+  void crease_responses(double weak_ratio, std::vector<char>& strong, std::vector<char>& weak) const
+  {
+    const index n = t_.number_of_vertices;
+    std::vector<index> seeds;
+    const std::size_t finest = std::size_t(std::min_element(radii_.begin(), radii_.end()) - radii_.begin());
+    for(index v = 0; v < n; ++v) {
+      strong[v] = samples_[finest][v].distance_ratio < o_.crease_ratio;
+      if(strong[v]) seeds.push_back(v);
+    }
+    std::vector<double> d;
+    edge_dijkstra(a_, seeds, d, *std::max_element(radii_.begin(), radii_.end()));
+    for(index v = 0; v < n; ++v) {
+      bool w = false;
+      for(std::size_t k = 0; k < samples_.size(); ++k)
+        w = w || (samples_[k][v].distance_ratio < weak_ratio && d[v] < radii_[k]);
+      weak[v] = w;
+    }
+  }
+
   /// Replaces every patch of `selected` by its boundary-smoothed version
   /// (`Boundary_smoother`); prong faces (`taken`) stay out.  Patches go in
   /// rank order of their first face, each blocking the faces of those before.
@@ -527,6 +592,8 @@ private:
   std::vector<double> area_;
   double unit_;
   double min_area_ = 0.;
+  const std::vector<std::vector<Integral_invariant_sample> >& samples_;
+  std::vector<double> radii_;         ///< of the samples, in the arrays' unit
   std::vector<double> ratio_, h_;
   std::vector<index> component_;      ///< connected component of every face
   std::vector<double> component_area_;
