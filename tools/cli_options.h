@@ -50,6 +50,7 @@ struct Options
   std::vector<double> radii; // Tailor radii (empty: default)
   double fs_weight = 0.05;   // --distance fs and --method lai: w
   std::string remesh;        // --method lai: write the fs-isotropic mesh here
+  std::string feature_rule = "crease_reach"; // --method lai: Feature_response_rule (issue 12) | any_radius
   bool has_threshold = false;
   double threshold = 0.;
   bool repair = false;       // fix what is safely fixable in the input (repair_triangle_soup.h)
@@ -205,6 +206,10 @@ inline void add_options(CLI::App& app, Options& o)
   app.add_option("--fs-weight", o.fs_weight, "fs distance and lai: w, the weight of the normals for the model's unit length (0.05)")
     ->check(real_in(0., 10., false, false))->group(method);
   app.add_option("--remesh", o.remesh, "lai: write the fs-isotropic remeshing (OFF) to FILE")->group(method);
+  app.add_option("--feature-rule", o.feature_rule,
+                 "lai: crease_reach (seeds respond at the smallest radius; blends of radius ~w are not features) | "
+                 "any_radius (the paper's filter: every blend responding at some radius)")
+    ->check(one_of({"crease_reach", "any_radius"}))->group(method);
   app.add_option("--graph", o.graph, "contours (dual Reeb graph) | rings (ring expansion) | intervals (interval Reeb graph)")
     ->check(one_of({"contours", "rings", "intervals"}))->group(method);
   app.add_option("--epsilon", o.epsilon, "crossed extrema: neighbourhood, fraction of the diameter (0.05)")

@@ -32,9 +32,12 @@ int run_feature_classification(const Options& o, const Mesh& mesh, const Summary
                                std::vector<std::pair<std::string, double> >& timings)
 {
   namespace RS = Reeb_skeleton;
+  RS::Feature_classification_options options;
+  options.response_rule =
+    o.feature_rule == "any_radius" ? RS::Feature_response_rule::any_radius : RS::Feature_response_rule::crease_reach;
   auto np = RS::parameters::fs_weight(o.fs_weight);
-  const auto c = o.radii.empty() ? RS::classify_features(mesh, np)
-                                 : RS::classify_features(mesh, np.invariant_radii(o.radii));
+  const auto c = o.radii.empty() ? RS::classify_features(mesh, np.feature_options(options))
+                                 : RS::classify_features(mesh, np.feature_options(options).invariant_radii(o.radii));
   timings.insert(timings.end(), c.timings.begin(), c.timings.end());
   auto vim = CGAL::get_initialized_vertex_index_map(mesh);
   auto fim = CGAL::get_initialized_face_index_map(mesh);
@@ -62,7 +65,7 @@ int run_feature_classification(const Options& o, const Mesh& mesh, const Summary
     doc["mesh"] = o.mesh;
     doc["vertices"] = summary.vertices;
     doc["faces"] = summary.faces;
-    doc["parameters"] = {{"method", "lai"}, {"fs_weight", o.fs_weight}, {"radii", c.radii},
+    doc["parameters"] = {{"method", "lai"}, {"fs_weight", o.fs_weight}, {"feature_rule", o.feature_rule}, {"radii", c.radii},
                          {"unit_length", c.unit_length}};
     Json regions = Json::array();
     for(const auto& r : c.regions) {
