@@ -728,6 +728,14 @@ TEST_CASE("bad parameters of the classification are rejected", "[features]")
   longest.prong_max_area_factor = 0.5; // below prong_area_factor
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(longest)), RS::Bad_input);
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::invariant_radii(std::vector<double>{-1.})), RS::Bad_input);
+  for(double crease : {0., 0.7 /* above strong_ratio */, std::nan("")}) {
+    RS::Feature_classification_options c;
+    c.crease_ratio = crease;
+    CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(c)), RS::Bad_input);
+  }
+  RS::Feature_classification_options rule;
+  rule.response_rule = RS::Feature_response_rule(7);
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(rule)), RS::Bad_input);
 }
 
 TEST_CASE("prong dilation followed by the matching erosion returns the shape", "[features][editing]")

@@ -68,6 +68,11 @@ enum class Feature_response_rule {
   /// within r of it (edge-path distance): its disk is cut by that crease,
   /// not bent by a blend.  (Not "below at every radius": at radii above
   /// about w a disk crosses a crease and its ratio rises, as on `block`.)
+  /// Needs the crease resolved by the mesh: a crease vertex's normal is the
+  /// mean of its sides', so its ratio is about e / (2 w sin(theta / 4)) for
+  /// its neighbours at e across the edge, below 0.4 for a right angle only
+  /// if e < 0.3 w (in units of the unit length); on a coarser isotropic
+  /// mesh the creases look like blends and `any_radius` is the rule to use.
   crease_reach
 };
 
@@ -76,12 +81,14 @@ enum class Feature_response_rule {
 /// parameter of `classify_features()` (same name) with a documented default.
 struct Feature_classification_options
 {
-  /// R1, strong: `d_min / r` below this at some radius makes a vertex surely featured.
+  /// R1, strong: `d_min / r` below this at some radius makes a vertex surely
+  /// featured (`any_radius`, the prongs, and the prongs' tops with R3).
   double strong_ratio = 0.6;
   /// R1, weak (hysteresis): vertices below this may extend a strongly
-  /// featured region.  Chosen on `rocker_arm` and `block` (0.75 against 0.8:
-  /// concave sharp edges in valleys 74 % instead of 30 % on the rocker arm,
-  /// the same coverage of the block's sharp edges).
+  /// featured region (with `crease_reach`: a seed within the radius).
+  /// Chosen on `rocker_arm` and `block` (0.75 against 0.8: concave sharp
+  /// edges in valleys 74 % instead of 30 % on the rocker arm, the same
+  /// coverage of the block's sharp edges).
   double weak_ratio = 0.75;
   /// How strong and weak vertices are chosen for the ridges and valleys
   /// (`Feature_response_rule`); `any_radius` is the former rule.
