@@ -46,6 +46,8 @@ reeb_skeleton_add_benchmark(variant_benchmark variant_benchmark.cpp)
 reeb_skeleton_add_benchmark(read_benchmark read_benchmark.cpp)
 # Feature classification (paper 003) with CGAL's jet fitting and isotropic remeshing as peers.
 reeb_skeleton_add_benchmark(feature_benchmark feature_benchmark.cpp)
+# Blends against creases (issue 12): filleted solids of revolution, both response rules.
+reeb_skeleton_add_benchmark(fillet_benchmark fillet_benchmark.cpp)
 # Kinematic Reeb graph on the shared mesh sequences (the paper's Table 1),
 # against bare Spectra shift-invert solves of the same matrices.
 reeb_skeleton_add_benchmark(kinematic_benchmark kinematic_benchmark.cpp)
