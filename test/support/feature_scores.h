@@ -150,13 +150,13 @@ inline Lathe filleted_lathe(double r1, double r2, double h1, double height, cons
     const Sample a = samples.back();
     const double len = std::hypot(rho - a.rho, z - a.z);
     std::vector<double> at; // arc lengths from a, increasing, ending at len
-    const double graded[3] = {h / 8., h / 4., h / 2.};
+    const double steps[3] = {h / 8., h / 4., h / 2.};
     double lo = 0., hi = len;
     std::vector<double> tail;
     if(a.sharp && graded)
-      for(double g : graded) at.push_back(g), lo = g;
+      for(double g : steps) at.push_back(g), lo = g;
     if(sharp && graded)
-      for(double g : graded) tail.push_back(len - g), hi = len - g;
+      for(double g : steps) tail.push_back(len - g), hi = len - g;
     const int n = (std::max)(1, int(std::ceil((hi - lo) / h)));
     for(int i = 1; i < n; ++i) at.push_back(lo + (hi - lo) * double(i) / double(n));
     at.insert(at.end(), tail.rbegin(), tail.rend()); // ends at hi when the end is sharp
