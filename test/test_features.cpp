@@ -559,6 +559,9 @@ TEST_CASE("bad parameters of the classification are rejected", "[features]")
     c.crease_ratio = crease;
     CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(c)), RS::Bad_input);
   }
+  RS::Feature_classification_options edges;
+  edges.crease_edges = -1.;
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(edges)), RS::Bad_input);
   RS::Feature_classification_options rule;
   rule.response_rule = RS::Feature_response_rule(7);
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(rule)), RS::Bad_input);

@@ -68,11 +68,11 @@ enum class Feature_response_rule {
   /// within r of it (edge-path distance): its disk is cut by that crease,
   /// not bent by a blend.  (Not "below at every radius": at radii above
   /// about w a disk crosses a crease and its ratio rises, as on `block`.)
-  /// Needs the crease resolved by the mesh: a crease vertex's normal is the
-  /// mean of its sides', so its ratio is about e / (2 w sin(theta / 4)) for
-  /// its neighbours at e across the edge, below 0.4 for a right angle only
-  /// if e < 0.3 w (in units of the unit length); on a coarser isotropic
-  /// mesh the creases look like blends and `any_radius` is the rule to use.
+  /// A crease vertex's normal is the mean of its sides', so its ratio is
+  /// about e / (2 w sin(theta / 4)) for its neighbours at e across the edge:
+  /// below 0.4 for a right angle only if e < 0.3 w (in units of the unit
+  /// length).  On a coarser mesh the crease looks like a blend of radius
+  /// about 1.3 e; `crease_edges` takes such unresolved blends as creases.
   crease_reach
 };
 
@@ -99,6 +99,17 @@ struct Feature_classification_options
   /// 0.4^2)) at the finest scale.  At most `strong_ratio`.  Chosen on `rocker_arm` and procedural
   /// filleted shapes (doc/feature_classification.md).
   double crease_ratio = 0.4;
+  /// `crease_reach`: a vertex whose response at the smallest radius is below
+  /// `strong_ratio` is a seed too when the blend radius of that response,
+  /// w d / sqrt(1 - d^2) for d = d_min / r, is below `crease_edges` times its
+  /// shortest edge: a crease the mesh does not resolve (0: never).  Chosen
+  /// on isotropic procedural filleted solids (right-angled creases look like
+  /// blends of 1.3 - 1.5 shortest edges there: 1.25 found none of them, 2
+  /// took fillets of 0.5 w) and `block` (sharp length in regions 97.9 % ->
+  /// 99.0 %); a shallower crease looks wider (about 1 / (2 sin(theta / 4))
+  /// edges: 2.6 at 45 degrees) and is found on such meshes only by
+  /// `any_radius`.
+  double crease_edges = 1.5;
   /// R3: `f_com > round_compactness / (4 pi)` (at the largest radius) marks a round top.
   double round_compactness = 0.9;
   /// Rings of the morphological closing of the weak set.
@@ -142,6 +153,7 @@ inline void check_classification_options(const Feature_classification_options& o
   if(!(o.strong_ratio > 0. && o.strong_ratio <= o.weak_ratio && o.weak_ratio <= 1.))
     bad("need 0 < strong_ratio <= weak_ratio <= 1");
   if(!(o.crease_ratio > 0. && o.crease_ratio <= o.strong_ratio)) bad("need 0 < crease_ratio <= strong_ratio");
+  if(!(o.crease_edges >= 0.) || !std::isfinite(o.crease_edges)) bad("crease_edges must be >= 0");
   if(o.response_rule != Feature_response_rule::any_radius && o.response_rule != Feature_response_rule::crease_reach)
     bad("response_rule is not a Feature_response_rule");
   if(!(o.round_compactness > 0. && o.round_compactness <= 1.)) bad("round_compactness must lie in (0, 1]");
@@ -277,9 +289,20 @@ private:
     const index n = t_.number_of_vertices;
     std::vector<index> seeds;
     const std::size_t finest = std::size_t(std::min_element(radii_.begin(), radii_.end()) - radii_.begin());
+    const double W = e_.normal_weight();
     for(index v = 0; v < n; ++v) {
-      strong[v] = samples_[finest][v].distance_ratio < o_.crease_ratio;
-      if(strong[v]) seeds.push_back(v);
+      const double q = samples_[finest][v].distance_ratio;
+      bool seed = q < o_.crease_ratio;
+      if(!seed && o_.crease_edges > 0. && q < o_.strong_ratio) {
+        // The radius of the blend with this response, against the mesh's
+        // resolution at v (its shortest edge: independent of the numbering).
+        double shortest = infinity();
+        for(const index* h = a_.out_halfedges_begin(v); h != a_.out_halfedges_end(v); ++h)
+          if(!a_.is_virtual(a_.target[*h])) shortest = (std::min)(shortest, a_.length[*h >> 1]);
+        seed = W * q / std::sqrt(1. - q * q) < o_.crease_edges * shortest;
+      }
+      strong[v] = seed;
+      if(seed) seeds.push_back(v);
     }
     std::vector<double> d;
     edge_dijkstra(a_, seeds, d, *std::max_element(radii_.begin(), radii_.end()));
