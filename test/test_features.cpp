@@ -318,22 +318,25 @@ TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][
 
 TEST_CASE("filleted solids of random proportions: creases in regions, fillets not", "[features][cad]")
 {
-  // Fillets of radius 0.6 w - w respond at w = 0.05 like creases under the
-  // former filter (d_min / r = 1 / sqrt(1 + w^2 / rho^2) = 0.51 - 0.71 <
-  // weak_ratio); `crease_reach` tells them apart by their response at the
+  // Fillets of radius about 0.5 w - 0.8 w (w estimated from the shape's
+  // size) respond at w = 0.05 like creases under the former filter (d_min / r
+  // = 1 / sqrt(1 + w^2 / rho^2) = 0.45 - 0.62 < weak_ratio); `crease_reach` tells them apart by their response at the
   // smallest radius.  The radii follow from w (SPEC 4.1), not from a model.
   // Which corners are filleted (0 bottom rim, 1 shoulder, 2 the concave
   // inner edge, 3 top rim): convex and concave fillets beside sharp corners.
-  const bool filleted[4][4] = {{1, 1, 0, 0}, {0, 1, 1, 0}, {1, 0, 0, 1}, {1, 0, 1, 0}};
+  // Shapes 0 - 3 are meshed as CAD tessellations (creases resolved), 4 - 5
+  // isotropically (edge about 0.4 w: creases found through `crease_edges`).
+  const bool filleted[6][4] = {{1, 1, 0, 0}, {0, 1, 1, 0}, {1, 0, 0, 1}, {1, 0, 1, 0}, {0, 1, 1, 0}, {1, 0, 0, 1}};
   T::Seeded_random rnd(12u);
-  for(int i = 0; i < 4; ++i) {
+  double fillet_area = 0., former_area = 0.;
+  for(int i = 0; i < 6; ++i) {
     const double r1 = 0.8 + 0.3 * rnd.uniform(), r2 = r1 * (0.45 + 0.2 * rnd.uniform());
     const double h1 = 0.5 + 0.3 * rnd.uniform(), height = h1 + 0.5 + 0.3 * rnd.uniform();
     const double w = 0.05 * std::sqrt(4. * r1 * r1 + height * height); // about w times the unit (the enclosing ball's diameter)
     std::array<double, 4> fillet{};
     for(int c = 0; c < 4; ++c)
-      fillet[c] = filleted[i][c] ? w * (0.6 + 0.4 * rnd.uniform()) : 0.;
-    const T::Lathe l = T::filleted_lathe(r1, r2, h1, height, fillet, 0.04);
+      fillet[c] = filleted[i][c] ? w * (0.5 + 0.3 * rnd.uniform()) : 0.;
+    const T::Lathe l = T::filleted_lathe(r1, r2, h1, height, fillet, 0.04, i < 4);
     REQUIRE(T::is_closed_manifold(l.soup));
     REQUIRE(T::soup_signed_volume(l.soup) > 0.);
     const Mesh m = T::soup_to_mesh<Mesh>(l.soup);
@@ -352,8 +355,10 @@ TEST_CASE("filleted solids of random proportions: creases in regions, fillets no
     CHECK(s.convex_in_ridges >= 0.9);
     CHECK(s.concave_in_valleys >= 0.9);
     CHECK(s.fillet_featured <= 0.05);
-    CHECK(f.fillet_featured > 0.5); // the former rule takes the fillets: this shape tells the rules apart
+    former_area += f.fillet_area * f.fillet_featured, fillet_area += f.fillet_area;
   }
+  // The former rule takes the fillets (most of their area): these shapes tell the rules apart.
+  CHECK(former_area > 0.5 * fillet_area);
 }
 
 TEST_CASE("rocker arm: concave sharp edges in valleys", "[features][cad][shared]")

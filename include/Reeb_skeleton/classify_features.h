@@ -79,8 +79,11 @@ struct Feature_classification
 /// bridges and tunnels, each with its faces, boundary loops and skeleton.
 ///
 /// Stages: integral invariants (`Integral_invariants`: fs disks at
-/// `invariant_radii`); filter R1 with hysteresis (`d_min / r` below
-/// `strong_ratio` seeds a region, below `weak_ratio` extends it; faces with
+/// `invariant_radii`); filter R1 with hysteresis (by `response_rule`: with
+/// `crease_reach`, the default, `d_min / r` below `crease_ratio` at the
+/// smallest radius seeds a region and below `weak_ratio` extends it within
+/// reach of a seed, so that blends are not taken for creases; with
+/// `any_radius`, below `strong_ratio` / `weak_ratio` at some radius; faces with
 /// two positive vertices; closing by `closing_rings`; components smaller
 /// than `min_region_area` removed and holes as small filled); multi-scale
 /// prongs; per region: skeleton by ordered thinning and pruning, then the

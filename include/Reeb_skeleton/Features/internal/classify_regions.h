@@ -96,8 +96,9 @@ struct Feature_classification_options
   /// `crease_reach`: a seed has `d_min / r` below this at the smallest
   /// radius; with d_min / r = 1 / sqrt(1 + w^2 / rho^2) on a blend of radius
   /// rho, it lies on a blend of radius below about 0.44 w (0.4 / sqrt(1 -
-  /// 0.4^2)) at the finest scale.  At most `strong_ratio`.  Chosen on `rocker_arm` and procedural
-  /// filleted shapes (doc/feature_classification.md).
+  /// 0.4^2)) at the finest scale.  At most `strong_ratio`.  Chosen on
+  /// `rocker_arm` (its smooth area in regions 10.8 % against 32.6 % at 0.45)
+  /// and `block` (doc/feature_classification.md, section 5).
   double crease_ratio = 0.4;
   /// `crease_reach`: a vertex whose response at the smallest radius is below
   /// `strong_ratio` is a seed too when the blend radius of that response,
@@ -281,9 +282,10 @@ public:
 
 private:
   /// `Feature_response_rule::crease_reach`: seeds below `crease_ratio` at
-  /// the smallest radius; weak vertices below `weak_ratio` at a radius within which
-  /// a seed lies.  Edge-path distances (they overestimate the surface's by
-  /// a few percent: the band is a little narrower, never wider).
+  /// the smallest radius (or unresolved creases, `crease_edges`); weak
+  /// vertices below `weak_ratio` at a radius within which a seed lies.
+  /// Edge-path distances (they overestimate the surface's by a few percent:
+  /// the band is a little narrower, never wider).
   void crease_responses(double weak_ratio, std::vector<char>& strong, std::vector<char>& weak) const
   {
     const index n = t_.number_of_vertices;
