@@ -125,6 +125,7 @@ double check_one_prong_per_tip(const std::vector<T::Point_3>& tops, const std::v
   return double(good) / double(tips.size());
 }
 
+
 } // namespace
 
 TEST_CASE("face dilation and erosion equal CGAL's expand and reduce", "[features][morphology]")
@@ -296,10 +297,10 @@ TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][
 {
   REQUIRE_SHARED_DATA();
   // The goal for the smooth area in feature regions is 5 %; `smooth_limit`
-  // is the goal where it is met and the level achieved where it is not
-  // (fandisk: its fillets, see doc/feature_classification.md).
+  // is the goal where it is met and the level achieved where it is not.
+  // Neither model was used to choose a threshold (doc/feature_classification.md).
   struct Model { const char* name; double smooth_limit; };
-  for(const Model& model : {Model{"cad/fandisk.off", 0.085 /* achieved (8.1 %), goal 0.05 not met */},
+  for(const Model& model : {Model{"cad/fandisk.off", 0.05 /* the goal (8.1 % with response_rule any_radius) */},
                             Model{"cad/joint.off", 0.05 /* the goal */}}) {
     const Mesh m = read_shared(model.name);
     const auto c = RS::classify_features(m);
@@ -313,6 +314,51 @@ TEST_CASE("CAD models: sharp edges lie in ridges and valleys", "[features][cad][
     CHECK(s.concave_in_valleys >= 0.9);
     CHECK(s.smooth_featured <= model.smooth_limit);
   }
+}
+
+TEST_CASE("filleted solids of random proportions: creases in regions, fillets not", "[features][cad]")
+{
+  // Fillets of radius about 0.5 w - 0.8 w (w estimated from the shape's
+  // size) respond at w = 0.05 like creases under the former filter (d_min / r
+  // = 1 / sqrt(1 + w^2 / rho^2) = 0.45 - 0.62 < weak_ratio); `crease_reach` tells them apart by their response at the
+  // smallest radius.  The radii follow from w (SPEC 4.1), not from a model.
+  // Which corners are filleted (0 bottom rim, 1 shoulder, 2 the concave
+  // inner edge, 3 top rim): convex and concave fillets beside sharp corners.
+  // Shapes 0 - 3 are meshed as CAD tessellations (creases resolved), 4 - 5
+  // isotropically (edge about 0.4 w: creases found through `crease_edges`).
+  const bool filleted[6][4] = {{1, 1, 0, 0}, {0, 1, 1, 0}, {1, 0, 0, 1}, {1, 0, 1, 0}, {0, 1, 1, 0}, {1, 0, 0, 1}};
+  T::Seeded_random rnd(12u);
+  double fillet_area = 0., former_area = 0.;
+  for(int i = 0; i < 6; ++i) {
+    const double r1 = 0.8 + 0.3 * rnd.uniform(), r2 = r1 * (0.45 + 0.2 * rnd.uniform());
+    const double h1 = 0.5 + 0.3 * rnd.uniform(), height = h1 + 0.5 + 0.3 * rnd.uniform();
+    const double w = 0.05 * std::sqrt(4. * r1 * r1 + height * height); // about w times the unit (the enclosing ball's diameter)
+    std::array<double, 4> fillet{};
+    for(int c = 0; c < 4; ++c)
+      fillet[c] = filleted[i][c] ? w * (0.5 + 0.3 * rnd.uniform()) : 0.;
+    const T::Lathe l = T::filleted_lathe(r1, r2, h1, height, fillet, 0.04, i < 4);
+    REQUIRE(T::is_closed_manifold(l.soup));
+    REQUIRE(T::soup_signed_volume(l.soup) > 0.);
+    const Mesh m = T::soup_to_mesh<Mesh>(l.soup);
+    const auto c = RS::classify_features(m);
+    const double margin = 2. * c.radii.back();
+    const T::Lathe_scores s = T::lathe_scores(l, c, margin);
+    RS::Feature_classification_options former;
+    former.response_rule = RS::Feature_response_rule::any_radius;
+    const T::Lathe_scores f = T::lathe_scores(l, RS::classify_features(m, RS::parameters::feature_options(former)), margin);
+    INFO("shape " << i << ": fillets " << fillet[0] << " " << fillet[1] << " " << fillet[2] << " " << fillet[3]
+                  << " (w " << 0.05 * c.unit_length << "); creases covered " << s.crease_covered << ", convex in ridges "
+                  << s.convex_in_ridges << ", concave in valleys " << s.concave_in_valleys << ", fillets featured "
+                  << s.fillet_featured << " (former rule " << f.fillet_featured << ", creases " << f.crease_covered << ")");
+    REQUIRE(s.fillet_area > 0.);
+    CHECK(s.crease_covered >= 0.95);
+    CHECK(s.convex_in_ridges >= 0.9);
+    CHECK(s.concave_in_valleys >= 0.9);
+    CHECK(s.fillet_featured <= 0.05);
+    former_area += f.fillet_area * f.fillet_featured, fillet_area += f.fillet_area;
+  }
+  // The former rule takes the fillets (most of their area): these shapes tell the rules apart.
+  CHECK(former_area > 0.5 * fillet_area);
 }
 
 TEST_CASE("rocker arm: concave sharp edges in valleys", "[features][cad][shared]")
@@ -513,6 +559,17 @@ TEST_CASE("bad parameters of the classification are rejected", "[features]")
   longest.prong_max_area_factor = 0.5; // below prong_area_factor
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(longest)), RS::Bad_input);
   CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::invariant_radii(std::vector<double>{-1.})), RS::Bad_input);
+  for(double crease : {0., 0.7 /* above strong_ratio */, std::nan("")}) {
+    RS::Feature_classification_options c;
+    c.crease_ratio = crease;
+    CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(c)), RS::Bad_input);
+  }
+  RS::Feature_classification_options edges;
+  edges.crease_edges = -1.;
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(edges)), RS::Bad_input);
+  RS::Feature_classification_options rule;
+  rule.response_rule = RS::Feature_response_rule(7);
+  CHECK_THROWS_AS(RS::classify_features(m, RS::parameters::feature_options(rule)), RS::Bad_input);
 }
 
 TEST_CASE("prong dilation followed by the matching erosion returns the shape", "[features][editing]")
