@@ -10,6 +10,7 @@
 #include <Reeb_skeleton/IO/read_mesh.h>
 #include <Reeb_skeleton/Remeshing/fs_isotropic_remeshing.h>
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
+#include <Reeb_skeleton/classify_features.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 #include <Reeb_skeleton/skeleton_topology.h>
 
@@ -22,6 +23,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <feature_scores.h>
 #include <mesh_transforms.h>
 #include <procedural_shapes.h>
 #include <shared_data.h>
@@ -207,6 +209,68 @@ TEST_CASE("integral invariants: invariant under rigid motion, scale, re-ordering
       CHECK(c.samples()[k][v].distance_ratio == s.distance_ratio); // identical arrays: bit-identical
       CHECK(c.samples()[k][v].compactness == s.compactness);
     }
+}
+
+// Sampled centres (the default `invariant_sampling`) against every vertex
+// (`invariant_sampling(0)`): the spread invariants must stay within the
+// stated tolerances of the exact ones, and the classification's CAD scores
+// within a margin of the exact path's.
+TEST_CASE("sampled integral invariants agree with the exact ones", "[fs_metric][invariants]")
+{
+  // Sphere: disks of 3.5 and 5.9 mean edges, both sampled; the invariants
+  // are constant, so the means of the centres' must equal every vertex's.
+  const Mesh m = T::make_icosphere<Mesh>(5);
+  const auto p = RS::parameters::fs_weight(0.2).invariant_radii(std::vector<double>{0.06, 0.1});
+  const RS::Integral_invariants<Mesh> fast(m, p), exact(m, p.invariant_sampling(0.));
+  for(std::size_t k = 0; k < 2; ++k) {
+    INFO("radius " << k);
+    CHECK(fast.number_of_centres(k) < num_vertices(m) / 4); // the sampled path ran
+    CHECK(fast.number_of_ball_centres(k) < num_vertices(m) / 4);
+    CHECK(exact.number_of_centres(k) == num_vertices(m));
+    double ratio = 0., fcom = 0., h = 0.;
+    for(std::size_t v = 0; v < num_vertices(m); ++v) {
+      const auto &a = fast.samples()[k][v], &b = exact.samples()[k][v];
+      ratio = (std::max)(ratio, std::abs(a.distance_ratio - b.distance_ratio));
+      fcom = (std::max)(fcom, std::abs(a.compactness - b.compactness) / b.compactness);
+      h = (std::max)(h, std::abs(a.mean_curvature - b.mean_curvature) / b.mean_curvature);
+      CHECK(a.open == b.open);
+    }
+    CHECK(ratio < 0.005);
+    CHECK(fcom < 0.01);
+    CHECK(h < 0.02);
+  }
+  // The spacing is a fraction of the radius, at most 2/3 (the weights' reach stays inside the disk).
+  CHECK_THROWS_AS(RS::Integral_invariants<Mesh>(m, RS::parameters::invariant_sampling(0.7)), RS::Bad_input);
+  CHECK_THROWS_AS(RS::Integral_invariants<Mesh>(m, RS::parameters::invariant_sampling(-0.1)), RS::Bad_input);
+}
+
+TEST_CASE("sampled integral invariants keep the CAD scores of the exact ones", "[fs_metric][invariants][shared]")
+{
+  REQUIRE_SHARED_DATA();
+  for(const char* name : {"cad/fandisk.off", "cad/joint.off"}) {
+    Mesh m;
+    RS::IO::read_mesh(T::shared_file(name), m);
+    const RS::Integral_invariants<Mesh> fast(m), exact(m, RS::parameters::invariant_sampling(0.));
+    const std::size_t n = num_vertices(m);
+    INFO(name);
+    for(std::size_t k = 0; k < 3; ++k) {
+      double ratio = 0., fcom = 0.;
+      for(std::size_t v = 0; v < n; ++v) {
+        ratio += std::abs(fast.samples()[k][v].distance_ratio - exact.samples()[k][v].distance_ratio);
+        fcom += 4. * pi * std::abs(fast.samples()[k][v].compactness - exact.samples()[k][v].compactness);
+      }
+      INFO("radius " << k << ": " << fast.number_of_centres(k) << " centres of " << n);
+      CHECK(ratio / double(n) < 0.04); // measured 0.029 on joint's largest radius, 0 where not sampled
+      CHECK(fcom / double(n) < 0.01);  // measured 0.006
+    }
+    const auto a = RS::classify_features(m), b = RS::classify_features(m, RS::parameters::invariant_sampling(0.));
+    const auto sa = RS::testing::sharp_edge_scores(m, a, 30., 2. * a.radii.back());
+    const auto sb = RS::testing::sharp_edge_scores(m, b, 30., 2. * b.radii.back());
+    CHECK(sa.covered == Approx(sb.covered).margin(0.01));
+    CHECK(sa.smooth_featured == Approx(sb.smooth_featured).margin(0.01));
+    CHECK(sa.convex_in_ridges == Approx(sb.convex_in_ridges).margin(0.02));
+    CHECK(sa.concave_in_valleys == Approx(sb.concave_in_valleys).margin(0.02));
+  }
 }
 
 namespace {

@@ -85,6 +85,7 @@
   X(fs_weight_t, fs_weight, fs_weight)                                            \
   X(normal_scale_t, normal_scale, normal_scale)                                   \
   X(invariant_radii_t, invariant_radii, invariant_radii)                          \
+  X(invariant_sampling_t, invariant_sampling, invariant_sampling)                \
   X(feature_options_t, feature_options, feature_options)
 
 // Robust feature points, constriction tests, part clean-up.

@@ -19,10 +19,12 @@
 #ifndef REEB_SKELETON_CURVATURE_INTEGRAL_INVARIANTS_H
 #define REEB_SKELETON_CURVATURE_INTEGRAL_INVARIANTS_H
 
+#include <Reeb_skeleton/Features/internal/canonical_order.h>
 #include <Reeb_skeleton/Features/internal/fs_embedding.h>
 #include <Reeb_skeleton/Features/internal/fs_fast_marching.h>
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Curvature_policy_base.h>
+#include <Reeb_skeleton/internal/run_in_threads.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -59,7 +61,19 @@ class Disk_measure
 public:
   typedef Mesh_arrays::index index;
 
-  Disk_measure(const Mesh_arrays& a, const Triangle_arrays& t) : a_(a), t_(t), stamp_(t.number_of_faces(), 0u) {}
+  Disk_measure(const Mesh_arrays& a, const Triangle_arrays& t)
+    : a_(a), t_(t), stamp_(t.number_of_faces(), 0u), whole_(t.number_of_faces())
+  {
+    // A face inside a disk adds its own area and moment: computed once here
+    // rather than for every disk that holds it (they were most of the cost).
+    for(index f = 0; f < t.number_of_faces(); ++f) {
+      const auto& fv = t.vertex[f];
+      Integral_invariant_sample s;
+      add_triangle(a.point[fv[0]], a.point[fv[1]], a.point[fv[2]], 1., s, whole_[f].moment);
+      whole_[f].area = s.area;
+      for(int e = 0; e < 3; ++e) whole_[f].boundary = whole_[f].boundary || t.neighbour[f][e] < 0;
+    }
+  }
 
   /// The disks of every radius of `r` (increasing) at once.  `d`: the
   /// front's values (finite on every vertex next to one below `r.back()`);
@@ -82,25 +96,16 @@ public:
         const auto& fv = t_.vertex[f];
         const double lowest = (std::min)(d[fv[0]], (std::min)(d[fv[1]], d[fv[2]]));
         const double highest = (std::max)(d[fv[0]], (std::max)(d[fv[1]], d[fv[2]]));
-        // Most faces lie inside every disk that reaches them: their area and
-        // moment are computed once for all radii (the measure, not the march,
-        // was most of the invariants' cost).
-        Integral_invariant_sample whole;
-        Vec3 whole_moment{{0., 0., 0.}};
-        bool have_whole = false;
+        const Whole_face& whole = whole_[f];
         for(std::size_t k = 0; k < nr; ++k) {
           if(!(lowest < r[k])) continue;
           if(!(highest < r[k])) {
             clip(f, r[k], d, o, out[k], moment_[k], d_min2_[k]);
             continue;
           }
-          if(!have_whole) {
-            add_triangle(a_.point[fv[0]], a_.point[fv[1]], a_.point[fv[2]], 1., whole, whole_moment);
-            have_whole = true;
-          }
           out[k].area += whole.area;
-          moment_[k] = moment_[k] + whole_moment;
-          for(int e = 0; e < 3; ++e) out[k].open = out[k].open || t_.neighbour[f][e] < 0;
+          moment_[k] = moment_[k] + whole.moment;
+          out[k].open = out[k].open || whole.boundary;
         }
       }
     }
@@ -123,34 +128,39 @@ private:
     const auto& fv = t_.vertex[f];
     int inside = 0;
     for(int i = 0; i < 3; ++i) inside += d[fv[i]] < r;
-    const Vec3 p[3] = {a_.point[fv[0]], a_.point[fv[1]], a_.point[fv[2]]};
-    if(inside == 3) {
-      add_triangle(p[0], p[1], p[2], 1., s, moment);
+    // The lone vertex k (inside if inside == 1, outside if inside == 2) and
+    // the cut points pa, pb at fractions ta, tb of its sides; the corner
+    // triangle (p_k, pa, pb) has ta tb times the face's area (no cross product).
+    int k = 0;
+    for(int i = 0; i < 3; ++i)
+      if((d[fv[i]] < r) == (inside == 1)) k = i;
+    const index vk = fv[k], vi = fv[(k + 1) % 3], vj = fv[(k + 2) % 3];
+    const Vec3& pk = a_.point[vk];
+    const Vec3 ei = a_.point[vi] - pk, ej = a_.point[vj] - pk;
+    const double ta = fraction(d[vk], d[vi], r), tb = fraction(d[vk], d[vj], r);
+    const Vec3 pa = pk + ta * ei, pb = pk + tb * ej;
+    const double corner = ta * tb * whole_[f].area;
+    const Vec3 corner_moment = (corner / 3.) * (pk + pa + pb);
+    if(inside == 1) {
+      s.area += corner;
+      moment = moment + corner_moment;
     } else {
-      // The lone vertex k (inside if inside == 1, outside if inside == 2) and the cut points.
-      int k = 0;
-      for(int i = 0; i < 3; ++i)
-        if((d[fv[i]] < r) == (inside == 1)) k = i;
-      const int i = (k + 1) % 3, j = (k + 2) % 3;
-      const Vec3 pa = cut(p[k], p[i], d[fv[k]], d[fv[i]], r), pb = cut(p[k], p[j], d[fv[k]], d[fv[j]], r);
-      if(inside == 1) {
-        add_triangle(p[k], pa, pb, 1., s, moment);
-      } else {
-        add_triangle(p[0], p[1], p[2], 1., s, moment);
-        add_triangle(p[k], pa, pb, -1., s, moment);
-      }
-      s.length += norm(pb - pa);
-      // The cut points lie on the circle; the chord between them inside it.
-      d_min2 = (std::min)(d_min2, (std::min)(dot(pa - o, pa - o), dot(pb - o, pb - o)));
+      s.area += whole_[f].area - corner;
+      moment = moment + (whole_[f].moment - corner_moment);
     }
-    for(int e = 0; e < 3; ++e) // a side on the mesh boundary with a part inside the disk
-      if(t_.neighbour[f][e] < 0 && (d[fv[e]] < r || d[fv[(e + 1) % 3]] < r)) s.open = true;
+    s.length += norm(pb - pa);
+    // The cut points lie on the circle; the chord between them inside it.
+    d_min2 = (std::min)(d_min2, (std::min)(dot(pa - o, pa - o), dot(pb - o, pb - o)));
+    if(whole_[f].boundary)
+      for(int e = 0; e < 3; ++e) // a side on the mesh boundary with a part inside the disk
+        if(t_.neighbour[f][e] < 0 && (d[fv[e]] < r || d[fv[(e + 1) % 3]] < r)) s.open = true;
   }
 
-  static Vec3 cut(const Vec3& p, const Vec3& q, double dp, double dq, double r)
+  // Where the value r lies on a side whose ends have values dp, dq (linear).
+  static double fraction(double dp, double dq, double r)
   {
     const double t = dq != dp ? (r - dp) / (dq - dp) : 0.5;
-    return p + (std::min)(1., (std::max)(0., t)) * (q - p);
+    return (std::min)(1., (std::max)(0., t));
   }
 
   static void add_triangle(const Vec3& p, const Vec3& q, const Vec3& r, double sign, Integral_invariant_sample& s,
@@ -163,7 +173,14 @@ private:
 
   const Mesh_arrays& a_;
   const Triangle_arrays& t_;
+  struct Whole_face
+  {
+    double area = 0.;
+    Vec3 moment{{0., 0., 0.}}; // area times centroid
+    bool boundary = false;     // a side on the mesh boundary
+  };
   std::vector<unsigned> stamp_;
+  std::vector<Whole_face> whole_;
   unsigned round_ = 0;
   std::vector<double> d_min2_;
   std::vector<Vec3> moment_;
@@ -227,19 +244,39 @@ inline void check_invariant_radii(const std::vector<double>& radii)
 /// `d_min / r`, and the curvature estimates derived from them
 /// (`Integral_invariant_sample`).
 ///
-/// Each vertex's disks come from one bounded fast-marching run in the fs
-/// metric (`Feature_sensitive_distance`), clipped linearly inside every
-/// triangle; A, L, d_min are measured in R^3.  Radii are fs distances
+/// A disk comes from one bounded fast-marching run in the fs metric
+/// (`Feature_sensitive_distance`) about its centre, clipped linearly inside
+/// every triangle; A, L, d_min are measured in R^3.  Radii are fs distances
 /// relative to the unit length of the model (the diameter of the smallest
 /// ball about its area centroid that holds it, `reference_length` to
 /// override), so the invariants do not change under rigid motion and uniform
 /// scale; on an input of mean edge length e the radii should span a few e.
+///
+/// Sampled centres (`invariant_sampling` = s, default 0.6).  A disk costs
+/// the vertices inside it, (r / h)^2 for edges of length h, so measuring
+/// every vertex costs n (r / h)^2: the cost per vertex grows with the
+/// density, while the invariants of a disk of radius r vary at the scale r
+/// (they are averages over it).  A radius r whose spacing s r is at least
+/// `sampling_threshold()` (1.5) mean edges is therefore measured at centres
+/// s r apart (a greedy Poisson-disk sample in an order fixed by the
+/// geometry, `internal::poisson_sample`), and every vertex takes the mean of
+/// the centres within 1.5 s r, weighted by (1 - (d / 1.5 s r)^2)^2 on their
+/// distance d: about n / s^2 disks' worth of work per radius whatever the
+/// density.  The fs disks are sampled and weighted in the fs metric (the
+/// spreading does not cross sharp edges, which are far in it), the
+/// Euclidean balls of the mean curvature in R^3 with the mean edge of R^3.
+/// `invariant_sampling(0)` measures every vertex at every radius (the exact
+/// invariants; `test_fs_metric.cpp` checks the sampled ones against them).
+/// Sampled invariants follow re-ordering and uniform scale as the exact
+/// ones do; a rotation can change the centres (their order is by
+/// coordinates), so they then agree within the sampling error only.
 ///
 /// `operator()` writes the largest `kappa` estimate over the radii
 /// (`kappa_max` of the model scaled to the unit length; 0 on a plane).
 ///
 /// Named parameters: `fs_weight` (w, default 0.05, the value of the paper's classification figures), `normal_scale` (default 0),
 /// `invariant_radii` (a range of relative radii, default `default_radii()`),
+/// `invariant_sampling` (in [0, 2/3], default `default_sampling()`),
 /// `reference_length`, `number_of_threads` (default 1; 0 = all hardware
 /// threads; the output does not depend on it), `vertex_point_map`.
 template <class TriangleMesh>
@@ -258,6 +295,15 @@ public:
   /// (`curvature_feature_points`): kappa_max above 5 / unit length, a radius
   /// of curvature below a tenth of the model's half size.
   static double default_threshold() { return 5.; }
+  /// `invariant_sampling`: the spacing of the centres of a radius r, as a
+  /// fraction of r (see the class comment); 0 measures every vertex.
+  static double default_sampling() { return 0.6; }
+  /// A radius is sampled only where the spacing of its centres is at least
+  /// this many mean fs edges: below, sampling saves little and the meshes
+  /// are coarse enough for the exact invariants to be cheap.
+  static double sampling_threshold() { return 1.5; }
+  /// The weights of a centre reach this many spacings.
+  static double reach_factor() { return 1.5; }
 
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Integral_invariants(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
@@ -291,6 +337,12 @@ public:
   /// `samples()[r][v]`: the invariants of vertex index `v` at radius `r`.
   const std::vector<std::vector<Integral_invariant_sample> >& samples() const { return samples_; }
 
+  /// How many centres the invariants of radius `k` were measured at: the
+  /// number of vertices where the radius is measured exactly (`invariant_sampling`).
+  std::size_t number_of_centres(std::size_t k) const { return centres_[k]; }
+  /// The same for the Euclidean balls of the mean curvature.
+  std::size_t number_of_ball_centres(std::size_t k) const { return ball_centres_[k]; }
+
   const std::vector<double>& relative_radii() const { return relative_; }
   /// Absolute fs radii (input units).
   const std::vector<double>& radii() const { return input_radii_; }
@@ -298,6 +350,11 @@ public:
   const internal::Fs_embedding& embedding() const { return embedding_; }
 
 private:
+  // Which disks `measure_centres` measures: the fs disks (all but H), the
+  // Euclidean balls (H only), or both.  With w = 0 there are no balls: the
+  // fs disks are geodesic disks and give H too.
+  enum class Disks { fs_and_ball, fs, ball };
+
   template <class NamedParameters>
   void setup(const NamedParameters& np)
   {
@@ -315,16 +372,21 @@ private:
       this->arrays(), this->triangles(), choose_parameter(get_parameter(np, internal_np::fs_weight), 0.05),
       choose_parameter(get_parameter(np, internal_np::normal_scale), 0.),
       choose_parameter(get_parameter(np, internal_np::reference_length), -1.));
+    sampling_ = choose_parameter(get_parameter(np, internal_np::invariant_sampling), default_sampling());
+    if(!(sampling_ >= 0. && sampling_ <= 2. / 3.)) // 2/3: a centre's weights reach no farther than its disk
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "invariant_sampling must lie in [0, 2/3], got " + std::to_string(sampling_));
+    double sum = 0.;
+    std::size_t count = 0;
+    for(double l : this->arrays().length)
+      if(l > 0.) sum += l, ++count;
+    edge_ = count ? sum / double(count) : 0.;
     radii_.clear();
     for(double r : relative_) radii_.push_back(r * embedding_.unit);
     if(defaults) {
       // A disk must span a few triangles to be measured at all: on a coarse
       // mesh the default radii grow to 1.2, 2 and 3 mean edge lengths.
-      double sum = 0.;
-      std::size_t count = 0;
-      for(double l : this->arrays().length)
-        if(l > 0.) sum += l, ++count;
-      const double e = count ? sum / double(count) : 0.;
+      const double e = edge_;
       const double at_least[3] = {1.2 * e, 2. * e, 3. * e};
       for(std::size_t k = 0; k < radii_.size(); ++k) {
         radii_[k] = (std::max)(radii_[k], at_least[k]);
@@ -342,52 +404,191 @@ private:
 
   void compute(int threads)
   {
+    const index n = this->triangles().number_of_vertices;
+    const internal::Fs_fans fans(this->triangles(), internal::fs_edge_lengths(this->arrays(), embedding_));
+    samples_.assign(radii_.size(), std::vector<Integral_invariant_sample>(n));
+    centres_.assign(radii_.size(), std::size_t(n));
+    ball_centres_.assign(radii_.size(), std::size_t(n));
+    // The fs disks of a radius are sampled where the spacing of their
+    // centres is at least `sampling_threshold()` mean fs edges; the
+    // Euclidean balls of the mean curvature (w > 0 only: with w = 0 the fs
+    // disks give H) where it is that many mean edges of R^3.  The others are
+    // measured at every vertex, all their radii in one march.
+    double fs_edge = 0.;
+    for(const auto& c : fans.corner) fs_edge += c.up;
+    fs_edge /= double((std::max)(std::size_t(1), fans.corner.size()));
+    const bool balls = embedding_.normal_weight() > 0.;
+    const double h[2] = {fs_edge, edge_};
+    for(int ball = 0; ball < (balls ? 2 : 1); ++ball) {
+      const Disks which = ball ? Disks::ball : (balls ? Disks::fs : Disks::fs_and_ball);
+      std::vector<double> exact;
+      std::vector<std::size_t> exact_of(sorted_.size(), sorted_.size()), sampled;
+      for(std::size_t j = 0; j < sorted_.size(); ++j) {
+        if(sampling_ > 0. && sampling_ * sorted_[j] >= sampling_threshold() * h[ball]) {
+          sampled.push_back(j);
+        } else {
+          exact_of[j] = exact.size();
+          exact.push_back(sorted_[j]);
+        }
+      }
+      std::vector<Integral_invariant_sample> out;
+      if(!exact.empty()) {
+        measure_centres(fans, nullptr, n, exact, threads, which, out, nullptr, 0.);
+        for(std::size_t k = 0; k < radii_.size(); ++k)
+          if(exact_of[rank_[k]] < exact.size())
+            for(index v = 0; v < n; ++v) store(out[std::size_t(v) * exact.size() + exact_of[rank_[k]]], which, samples_[k][v]);
+      }
+      if(sampled.empty()) continue;
+      // Sampled radii: centres in an order fixed by the geometry, spaced in
+      // the metric of their disks (each varies at the scale r in its own).
+      if(order_.empty()) {
+        const internal::Canonical_order canonical(this->arrays(), this->triangles());
+        order_.resize(n);
+        for(index v = 0; v < n; ++v) order_[canonical.vertex_rank[v]] = v;
+      }
+      internal::Fs_marcher marcher(fans);
+      internal::Ball_flood flood(this->arrays(), this->triangles());
+      std::vector<std::vector<std::pair<index, double> > > weights;
+      std::vector<Integral_invariant_sample> spread_out;
+      for(std::size_t j : sampled) {
+        const double spacing = sampling_ * sorted_[j];
+        const std::vector<index> centres =
+          ball ? internal::poisson_sample(flood, order_, spacing) : internal::poisson_sample(marcher, order_, spacing);
+        measure_centres(fans, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, which, out,
+                        &weights, reach_factor() * spacing);
+        spread(weights, out, spread_out);
+        for(std::size_t k = 0; k < radii_.size(); ++k)
+          if(rank_[k] == j) {
+            (ball ? ball_centres_ : centres_)[k] = centres.size();
+            for(index v = 0; v < n; ++v) store(spread_out[v], which, samples_[k][v]);
+          }
+      }
+    }
+    order_.clear();
+  }
+
+  // What a measure of `which` disks gives: H from the balls, the rest from the fs disks.
+  static void store(const Integral_invariant_sample& from, Disks which, Integral_invariant_sample& to)
+  {
+    if(which == Disks::ball) {
+      to.mean_curvature = from.mean_curvature;
+    } else {
+      const double h = to.mean_curvature;
+      to = from;
+      if(which == Disks::fs) to.mean_curvature = h;
+    }
+  }
+
+  // kappa_max from d_min / r (SPEC 4.3), in 1 / unit length.
+  double kappa_of(double distance_ratio) const
+  {
+    const double W = embedding_.normal_weight();
+    if(!(W > 0.) || !(distance_ratio > 0.)) return 0.;
+    const double q = 1. / distance_ratio;
+    return std::sqrt((std::max)(0., q * q - 1.)) / W * embedding_.unit;
+  }
+
+
+  // Weights (1 - (d / reach)^2)^2 of the vertices closer than `reach` to `v`
+  // (reach <= the run's radius: `m` has their distances d).
+  template <class Marcher>
+  static void add_weights(const Marcher& m, double reach, std::vector<std::pair<index, double> >& w)
+  {
+    const std::vector<double>& d = m.distance();
+    for(index u : m.touched())
+      if(d[u] < reach) {
+        const double x = d[u] / reach, y = 1. - x * x;
+        w.emplace_back(u, y * y);
+      }
+  }
+
+  // The disks of the radii `r` (increasing) about `count` centres (centre i
+  // is `(*centres)[i]`, or vertex i without a list): out[i * r.size() + j].
+  // With `weights`, (*weights)[i] gets the weights of centre i (`add_weights`,
+  // in the metric of the disks measured).  Blocks of consecutive centres
+  // (close on the mesh: warm caches), interleaved over the threads; each
+  // slot is written once.
+  void measure_centres(const internal::Fs_fans& fans, const std::vector<index>* centres, index count,
+                       const std::vector<double>& r, int threads, Disks which, std::vector<Integral_invariant_sample>& out,
+                       std::vector<std::vector<std::pair<index, double> > >* weights, double reach) const
+  {
     const Mesh_arrays& a = this->arrays();
     const internal::Triangle_arrays& t = this->triangles();
-    const std::vector<double> length = internal::fs_edge_lengths(a, embedding_);
-    const index n = t.number_of_vertices;
-    const double W = embedding_.normal_weight();
-    samples_.assign(radii_.size(), std::vector<Integral_invariant_sample>(n));
-    // Blocks of consecutive vertices (close on the mesh: warm caches),
-    // interleaved over the threads; each vertex's slots are written once.
-    const internal::Fs_fans fans(t, length);
-    auto work = [&](index first_block, index stride) {
+    const bool balls = which != Disks::fs && embedding_.normal_weight() > 0.;
+    const std::size_t nr = r.size();
+    out.assign(std::size_t(count) * nr, Integral_invariant_sample());
+    if(weights) weights->assign(std::size_t(count), {});
+    const index block = 256;
+    auto work = [&](int first_block, int stride) {
       internal::Fs_marcher marcher(fans);
       internal::Ball_flood flat_marcher(a, t); // the Euclidean disks of the mean curvature
       internal::Disk_measure disk(a, t);
-      std::vector<Integral_invariant_sample> one(radii_.size()), flat_one(radii_.size());
-      const index block = 256;
-      for(index b = first_block * block; b < n; b += stride * block)
-        for(index v = b; v < (std::min)(n, b + block); ++v) {
-          marcher.run(v, sorted_.back());
-          disk.measure(v, embedding_.normal[v], sorted_, marcher.distance(), marcher.touched(), one.data());
-          if(W > 0.) {
-            flat_marcher.run(v, sorted_.back());
-            disk.measure(v, embedding_.normal[v], sorted_, flat_marcher.distance(), flat_marcher.touched(),
-                         flat_one.data());
-          } else {
-            flat_one = one;
+      std::vector<Integral_invariant_sample> flat(nr);
+      for(index b = index(first_block) * block; b < count; b += index(stride) * block)
+        for(index i = b; i < (std::min)(count, b + block); ++i) {
+          const index v = centres ? (*centres)[std::size_t(i)] : i;
+          Integral_invariant_sample* s = out.data() + std::size_t(i) * nr;
+          if(which != Disks::ball) {
+            marcher.run(v, r.back());
+            disk.measure(v, embedding_.normal[v], r, marcher.distance(), marcher.touched(), s);
+            if(weights) add_weights(marcher, reach, (*weights)[std::size_t(i)]);
           }
-          for(std::size_t k = 0; k < radii_.size(); ++k) {
-            Integral_invariant_sample s = one[rank_[k]];
-            if(W > 0. && s.distance_ratio > 0.) {
-              const double q = 1. / s.distance_ratio;
-              s.kappa = std::sqrt((std::max)(0., q * q - 1.)) / W * embedding_.unit;
-            }
-            s.mean_curvature = flat_one[rank_[k]].mean_curvature * embedding_.unit;
-            samples_[k][v] = s;
+          if(balls) {
+            flat_marcher.run(v, r.back());
+            disk.measure(v, embedding_.normal[v], r, flat_marcher.distance(), flat_marcher.touched(), flat.data());
+            if(weights && which == Disks::ball) add_weights(flat_marcher, reach, (*weights)[std::size_t(i)]);
+          }
+          for(std::size_t j = 0; j < nr; ++j) {
+            s[j].kappa = kappa_of(s[j].distance_ratio);
+            s[j].mean_curvature = (balls ? flat[j] : s[j]).mean_curvature * embedding_.unit;
           }
         }
     };
-    const index nt = (std::max)(index(1), (std::min)(index(threads), (n + 255) / 256));
-    std::vector<std::thread> pool;
-    for(index i = 1; i < nt; ++i) pool.emplace_back(work, i, nt);
-    work(0, nt);
-    for(std::thread& th : pool) th.join();
+    internal::run_in_threads(int((std::max)(index(1), (std::min)(index(threads), (count + block - 1) / block))), work);
+  }
+
+  // Every vertex's invariants at one radius from the centres' (`at_centre`,
+  // by centre, and their `weights`): the weighted means of A, L, f_com,
+  // d_min / r and H; kappa from the mean d_min / r; open where most of the
+  // weight is open.  Sums in centre order: the same for every thread count.
+  void spread(const std::vector<std::vector<std::pair<index, double> > >& weights,
+              const std::vector<Integral_invariant_sample>& at_centre, std::vector<Integral_invariant_sample>& out) const
+  {
+    const index n = this->triangles().number_of_vertices;
+    Integral_invariant_sample zero;
+    zero.distance_ratio = 0.;
+    out.assign(n, zero);
+    std::vector<double> total(n, 0.), open(n, 0.);
+    for(std::size_t i = 0; i < weights.size(); ++i) {
+      const Integral_invariant_sample& c = at_centre[i];
+      for(const auto& uw : weights[i]) {
+        const index u = uw.first;
+        const double w = uw.second;
+        Integral_invariant_sample& s = out[u];
+        s.area += w * c.area;
+        s.length += w * c.length;
+        s.compactness += w * c.compactness;
+        s.distance_ratio += w * c.distance_ratio;
+        s.mean_curvature += w * c.mean_curvature;
+        total[u] += w;
+        if(c.open) open[u] += w;
+      }
+    }
+    for(index u = 0; u < n; ++u) { // total > 0: every vertex is within `spacing` of a centre
+      Integral_invariant_sample& s = out[u];
+      const double f = 1. / total[u];
+      s.area *= f, s.length *= f, s.compactness *= f, s.distance_ratio *= f, s.mean_curvature *= f;
+      s.kappa = kappa_of(s.distance_ratio);
+      s.open = 2. * open[u] > total[u];
+    }
   }
 
   std::vector<double> relative_, radii_, sorted_; // radii_ in the arrays' unit
   std::vector<double> input_radii_;
+  double sampling_ = default_sampling();
+  double edge_ = 0.; // mean edge length (arrays' unit)
+  std::vector<std::size_t> centres_, ball_centres_; // per radius
+  std::vector<index> order_; // the vertices by canonical rank, while computing
   std::vector<std::size_t> rank_; // radii_[k] == sorted_[rank_[k]]
   internal::Fs_embedding embedding_;
   std::vector<std::vector<Integral_invariant_sample> > samples_;

@@ -123,9 +123,12 @@ public:
       const double du = d_[u];
       const Fs_fans::Corner* c = fans_.corner.data() + fans_.begin[u];
       const Fs_fans::Corner* end = fans_.corner.data() + fans_.begin[u + 1];
+      // An accepted neighbour keeps its value: test that before the
+      // unfolding (half of the updates inside a disk, most of the march's cost).
       for(; c != end; ++c) {
-        relax(c->p, state_[c->q] == 2 ? unfolded_update(du, d_[c->q], c->pq, c->up, c->uq) : du + c->up);
-        relax(c->q, state_[c->p] == 2 ? unfolded_update(du, d_[c->p], c->pq, c->uq, c->up) : du + c->uq);
+        const bool p_done = state_[c->p] == 2, q_done = state_[c->q] == 2;
+        if(!p_done) relax(c->p, q_done ? unfolded_update(du, d_[c->q], c->pq, c->up, c->uq) : du + c->up);
+        if(!q_done) relax(c->q, p_done ? unfolded_update(du, d_[c->p], c->pq, c->uq, c->up) : du + c->uq);
       }
     }
     heap_.clear();
@@ -169,6 +172,33 @@ private:
   std::vector<index> touched_;
   std::vector<Entry> heap_; // a binary heap kept by std::push_heap / pop_heap: cleared without freeing
 };
+
+/// A sample of the vertices at spacing `spacing` in the metric of `marcher`
+/// (the centres of the integral invariants at a radius large against the
+/// edges, `invariant_sampling`).  Greedy Poisson-disk sampling in `order` (a
+/// numbering fixed by the geometry, so that re-ordering the input picks the
+/// same centres): a vertex not closer than `spacing` to a centre chosen so
+/// far becomes one, so every vertex lies within `spacing` of a centre and
+/// centres are at least `spacing` apart.  Costs one run of radius `spacing`
+/// per centre.  `Marcher`: `run(v, radius)`, `distance()`, `touched()`
+/// (values of touched vertices beyond the radius are upper bounds), as
+/// `Fs_marcher`.
+template <class Marcher>
+std::vector<Mesh_arrays::index> poisson_sample(Marcher& marcher, const std::vector<Mesh_arrays::index>& order,
+                                               double spacing)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<double> cover(order.size(), infinity());
+  std::vector<index> centre;
+  for(index v : order) {
+    if(cover[v] < spacing) continue;
+    centre.push_back(v);
+    marcher.run(v, spacing);
+    const std::vector<double>& d = marcher.distance();
+    for(index u : marcher.touched()) cover[u] = (std::min)(cover[u], d[u]);
+  }
+  return centre;
+}
 
 } // namespace internal
 } // namespace Reeb_skeleton
