@@ -299,8 +299,9 @@ public:
   /// fraction of r (see the class comment); 0 measures every vertex.
   static double default_sampling() { return 0.6; }
   /// A radius is sampled only where the spacing of its centres is at least
-  /// this many mean fs edges: below, sampling saves little and the meshes
-  /// are coarse enough for the exact invariants to be cheap.
+  /// this many mean edges (fs edges for the fs disks, R^3 edges for the
+  /// balls of H): below, sampling saves little, and such meshes are coarse
+  /// enough for the exact invariants to be cheap.
   static double sampling_threshold() { return 1.5; }
   /// The weights of a centre reach this many spacings.
   static double reach_factor() { return 1.5; }
@@ -419,6 +420,7 @@ private:
     fs_edge /= double((std::max)(std::size_t(1), fans.corner.size()));
     const bool balls = embedding_.normal_weight() > 0.;
     const double h[2] = {fs_edge, edge_};
+    std::vector<index> order; // the vertices by canonical rank, once a radius is sampled
     for(int ball = 0; ball < (balls ? 2 : 1); ++ball) {
       const Disks which = ball ? Disks::ball : (balls ? Disks::fs : Disks::fs_and_ball);
       std::vector<double> exact;
@@ -441,10 +443,10 @@ private:
       if(sampled.empty()) continue;
       // Sampled radii: centres in an order fixed by the geometry, spaced in
       // the metric of their disks (each varies at the scale r in its own).
-      if(order_.empty()) {
+      if(order.empty()) {
         const internal::Canonical_order canonical(this->arrays(), this->triangles());
-        order_.resize(n);
-        for(index v = 0; v < n; ++v) order_[canonical.vertex_rank[v]] = v;
+        order.resize(n);
+        for(index v = 0; v < n; ++v) order[canonical.vertex_rank[v]] = v;
       }
       internal::Fs_marcher marcher(fans);
       internal::Ball_flood flood(this->arrays(), this->triangles());
@@ -453,7 +455,7 @@ private:
       for(std::size_t j : sampled) {
         const double spacing = sampling_ * sorted_[j];
         const std::vector<index> centres =
-          ball ? internal::poisson_sample(flood, order_, spacing) : internal::poisson_sample(marcher, order_, spacing);
+          ball ? internal::poisson_sample(flood, order, spacing) : internal::poisson_sample(marcher, order, spacing);
         measure_centres(fans, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, which, out,
                         &weights, reach_factor() * spacing);
         spread(weights, out, spread_out);
@@ -464,7 +466,6 @@ private:
           }
       }
     }
-    order_.clear();
   }
 
   // What a measure of `which` disks gives: H from the balls, the rest from the fs disks.
@@ -487,7 +488,6 @@ private:
     const double q = 1. / distance_ratio;
     return std::sqrt((std::max)(0., q * q - 1.)) / W * embedding_.unit;
   }
-
 
   // Weights (1 - (d / reach)^2)^2 of the vertices closer than `reach` to `v`
   // (reach <= the run's radius: `m` has their distances d).
@@ -588,7 +588,6 @@ private:
   double sampling_ = default_sampling();
   double edge_ = 0.; // mean edge length (arrays' unit)
   std::vector<std::size_t> centres_, ball_centres_; // per radius
-  std::vector<index> order_; // the vertices by canonical rank, while computing
   std::vector<std::size_t> rank_; // radii_[k] == sorted_[rank_[k]]
   internal::Fs_embedding embedding_;
   std::vector<std::vector<Integral_invariant_sample> > samples_;
