@@ -9,6 +9,8 @@
 // the fs isotropic remeshing (goal: within 3x).  One JSON object per line.
 //
 //   feature_benchmark [mesh.off ...]
+// Each line also gives the share of the vertices the invariants were
+// measured at per radius (`invariant_centres`; 1 = every vertex).
 // Without meshes: the CAD and articulated shapes of the shared collection.
 
 #ifndef REEB_SKELETON_SHARED_DIR
@@ -137,7 +139,16 @@ int main(int argc, char** argv)
               << ", \"cgal_isotropic_remeshing\": " << t_cgal << "}"
               << ", \"ratios\": {\"invariants_over_jet\": " << t_invariants / t_jet << ", \"fs_over_cgal_remeshing\": "
               << t_fs / t_cgal << "}, \"remeshed_vertices\": {\"fs\": " << num_vertices(fs) << ", \"cgal\": "
-              << num_vertices(uniform) << "}}" << std::endl;
+              << num_vertices(uniform) << "}";
+    // The share of the vertices the invariants were measured at, per radius
+    // (1 = exact; `invariant_sampling`): fs disks, then balls of H.
+    std::cout << ", \"invariant_centres\": {\"fs\": [";
+    for(std::size_t k = 0; k < invariants.radii().size(); ++k)
+      std::cout << (k ? ", " : "") << double(invariants.number_of_centres(k)) / double(num_vertices(m));
+    std::cout << "], \"ball\": [";
+    for(std::size_t k = 0; k < invariants.radii().size(); ++k)
+      std::cout << (k ? ", " : "") << double(invariants.number_of_ball_centres(k)) / double(num_vertices(m));
+    std::cout << "]}}" << std::endl;
   }
   return 0;
 }
