@@ -211,6 +211,41 @@ TEST_CASE("integral invariants: invariant under rigid motion, scale, re-ordering
     }
 }
 
+// The sampled path (default `invariant_sampling`, dense mesh) follows a
+// rigid motion with scale and a re-ordering too: its centres are taken
+// outermost first from the area centroid, not in the coordinates' order.
+TEST_CASE("sampled integral invariants: invariant under rigid motion, scale and re-ordering", "[fs_metric][invariants]")
+{
+  T::Soup soup = T::star(5, 96);
+  for(auto& q : soup.points) // no symmetry: no two arms at the same distance from the centroid
+    q = T::Point_3(q.x() * (1. + 0.05 * q.y()), q.y() + 0.03 * q.z() * q.z(), q.z() * (1. + 0.04 * q.x()));
+  const Mesh m = T::soup_to_mesh<Mesh>(soup);
+  const auto p = RS::parameters::fs_weight(0.1).invariant_radii(std::vector<double>{0.03, 0.06, 0.1});
+  const RS::Integral_invariants<Mesh> ref(m, p);
+  bool sampled = false;
+  for(std::size_t k = 0; k < ref.samples().size(); ++k) sampled = sampled || ref.number_of_centres(k) < num_vertices(m) / 2;
+  REQUIRE(sampled);
+  Mesh moved = m;
+  T::apply_similarity(moved, 5u, T::Vector_3(-1., 4., 2.), 0.3);
+  const RS::Integral_invariants<Mesh> a(moved, p);
+  const T::Permuted_soup perm = T::permute_soup(soup, 12u);
+  const RS::Integral_invariants<Mesh> b(T::soup_to_mesh<Mesh>(perm.soup), p);
+  for(std::size_t k = 0; k < ref.samples().size(); ++k) {
+    INFO("radius " << k << ": " << ref.number_of_centres(k) << " centres of " << num_vertices(m));
+    CHECK(a.number_of_centres(k) == ref.number_of_centres(k));
+    CHECK(b.number_of_centres(k) == ref.number_of_centres(k));
+    double worst = 0.;
+    for(std::size_t v = 0; v < soup.points.size(); ++v) {
+      const auto& s = ref.samples()[k][v];
+      worst = (std::max)(worst, std::abs(a.samples()[k][v].distance_ratio - s.distance_ratio));
+      worst = (std::max)(worst, std::abs(b.samples()[k][perm.vertex_map[v]].distance_ratio - s.distance_ratio));
+      worst = (std::max)(worst, 4. * pi * std::abs(a.samples()[k][v].compactness - s.compactness));
+      worst = (std::max)(worst, 4. * pi * std::abs(b.samples()[k][perm.vertex_map[v]].compactness - s.compactness));
+    }
+    CHECK(worst < 1e-6);
+  }
+}
+
 // Sampled centres (the default `invariant_sampling`) against every vertex
 // (`invariant_sampling(0)`): the spread invariants must stay within the
 // stated tolerances of the exact ones, and the classification's CAD scores

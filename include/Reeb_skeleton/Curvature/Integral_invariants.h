@@ -267,9 +267,11 @@ inline void check_invariant_radii(const std::vector<double>& radii)
 /// Euclidean balls of the mean curvature in R^3 with the mean edge of R^3.
 /// `invariant_sampling(0)` measures every vertex at every radius (the exact
 /// invariants; `test_fs_metric.cpp` checks the sampled ones against them).
-/// Sampled invariants follow re-ordering and uniform scale as the exact
-/// ones do; a rotation can change the centres (their order is by
-/// coordinates), so they then agree within the sampling error only.
+/// The greedy sample visits the vertices outermost first from the area
+/// centroid (`internal::rigid_order`), so sampled invariants follow rigid
+/// motions, uniform scale and re-ordering as the exact ones do, up to
+/// vertices at equal distance from the centroid (a sphere's), whose order
+/// falls back to their coordinates'.
 ///
 /// `operator()` writes the largest `kappa` estimate over the radii
 /// (`kappa_max` of the model scaled to the unit length; 0 on a plane).
@@ -420,7 +422,7 @@ private:
     fs_edge /= double((std::max)(std::size_t(1), fans.corner.size()));
     const bool balls = embedding_.normal_weight() > 0.;
     const double h[2] = {fs_edge, edge_};
-    std::vector<index> order; // the vertices by canonical rank, once a radius is sampled
+    std::vector<index> order; // the vertices in `rigid_order`, once a radius is sampled
     for(int ball = 0; ball < (balls ? 2 : 1); ++ball) {
       const Disks which = ball ? Disks::ball : (balls ? Disks::fs : Disks::fs_and_ball);
       std::vector<double> exact;
@@ -445,8 +447,7 @@ private:
       // the metric of their disks (each varies at the scale r in its own).
       if(order.empty()) {
         const internal::Canonical_order canonical(this->arrays(), this->triangles());
-        order.resize(n);
-        for(index v = 0; v < n; ++v) order[canonical.vertex_rank[v]] = v;
+        order = internal::rigid_order(this->arrays(), this->triangles(), canonical);
       }
       internal::Fs_marcher marcher(fans);
       internal::Ball_flood flood(this->arrays(), this->triangles());

@@ -90,6 +90,40 @@ struct Canonical_order
   }
 };
 
+/// The vertices by decreasing distance from the mesh's area centroid
+/// (quantised: distances that differ by rounding only tie), ties by
+/// `c.vertex_rank`.  A rigid motion or a uniform scale moves the centroid
+/// with the mesh, so the order survives them, and a re-ordering too (sums
+/// in rank order); only vertices at the same quantised distance fall back
+/// to the coordinates' order.  The sampled integral invariants take their
+/// centres in this order, outermost first.
+inline std::vector<Mesh_arrays::index> rigid_order(const Mesh_arrays& a, const Triangle_arrays& t,
+                                                   const Canonical_order& c)
+{
+  typedef Mesh_arrays::index index;
+  const index n = t.number_of_vertices, nf = t.number_of_faces();
+  Vec3 centroid = {{0., 0., 0.}};
+  double area = 0.;
+  for(index i = 0; i < nf; ++i) {
+    const index f = c.face_by_rank[i];
+    const double af = c.area(a, f);
+    centroid = centroid + af * c.centroid(a, f);
+    area += af;
+  }
+  if(area > 0.) centroid = (1. / area) * centroid;
+  std::vector<double> d(n);
+  double extent = 0.;
+  for(index v = 0; v < n; ++v) extent = (std::max)(extent, d[v] = norm(a.point[v] - centroid));
+  const double q = quantum(extent);
+  std::vector<std::int64_t> key(n);
+  for(index v = 0; v < n; ++v) key[v] = quantised(d[v], q);
+  std::vector<index> order(n);
+  for(index v = 0; v < n; ++v) order[v] = v;
+  std::sort(order.begin(), order.end(),
+            [&](index u, index v) { return key[u] != key[v] ? key[u] > key[v] : c.vertex_less(u, v); });
+  return order;
+}
+
 } // namespace internal
 } // namespace Reeb_skeleton
 
