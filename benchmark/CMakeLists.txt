@@ -51,6 +51,9 @@ reeb_skeleton_add_benchmark(fillet_benchmark fillet_benchmark.cpp)
 # Kinematic Reeb graph on the shared mesh sequences (the paper's Table 1),
 # against bare Spectra shift-invert solves of the same matrices.
 reeb_skeleton_add_benchmark(kinematic_benchmark kinematic_benchmark.cpp)
+# Robustness of mu to noise (several draws), a hole and a cut-off limb, by
+# extrema rule, on the cat and on procedural shapes with known tips.
+reeb_skeleton_add_benchmark(kinematic_robustness_benchmark kinematic_robustness_benchmark.cpp)
 # Feature points, constrictions, parts and ring leaves against the ground
 # truth of procedural articulated shapes (clean, moved, noisy, re-meshed).
 reeb_skeleton_add_benchmark(shape_quality_benchmark shape_quality_benchmark.cpp)

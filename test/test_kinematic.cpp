@@ -12,6 +12,7 @@
 
 #include "mesh_transforms.h"
 #include "procedural_shapes.h"
+#include "robustness_measures.h"
 #include "shared_data.h"
 
 #include <Reeb_skeleton/Distance/Diffusion_distance.h>
@@ -54,34 +55,9 @@ typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Polyhedron;
 
 std::string shared(const std::string& relative) { return RT::shared_file(relative); }
-
-std::vector<double> ranks(const std::vector<double>& x)
-{
-  std::vector<std::size_t> o(x.size());
-  std::iota(o.begin(), o.end(), std::size_t(0));
-  std::sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
-  std::vector<double> r(x.size());
-  for(std::size_t i = 0; i < o.size();) {
-    std::size_t j = i;
-    while(j < o.size() && x[o[j]] == x[o[i]]) ++j;
-    for(std::size_t k = i; k < j; ++k) r[o[k]] = 0.5 * double(i + j - 1);
-    i = j;
-  }
-  return r;
-}
-
-double spearman(const std::vector<double>& a, const std::vector<double>& b)
-{
-  const std::vector<double> ra = ranks(a), rb = ranks(b);
-  const double n = double(ra.size()), mean = 0.5 * (n - 1.);
-  double s = 0., sa = 0., sb = 0.;
-  for(std::size_t i = 0; i < ra.size(); ++i) {
-    s += (ra[i] - mean) * (rb[i] - mean);
-    sa += (ra[i] - mean) * (ra[i] - mean);
-    sb += (rb[i] - mean) * (rb[i] - mean);
-  }
-  return s / std::sqrt(sa * sb);
-}
+using RT::rings_from;
+using RT::spearman;
+using RT::without_vertices;
 
 template <class Graph>
 std::size_t graph_components(const Graph& g)
@@ -97,53 +73,6 @@ RT::Soup asymmetric_star()
   for(Point& p : s.points)
     p = Point(p.x() + 0.15 * p.y() * p.y(), p.y() + 0.1 * std::sin(2. * p.z()), p.z() * (1. + 0.08 * p.x()));
   return s;
-}
-
-// The soup without the vertices for which `drop` is true (and their faces),
-// and without the vertices this leaves with two fans of faces (dropped too,
-// until none is left); `kept[i]` is the old index of new vertex i.
-RT::Soup without_vertices(const RT::Soup& s, std::vector<char> drop, std::vector<std::size_t>& kept)
-{
-  for(bool again = true; again;) {
-    again = false;
-    // A vertex with more than two boundary edges has several fans.
-    std::map<std::pair<std::size_t, std::size_t>, int> edge_faces;
-    for(const auto& t : s.triangles)
-      if(!drop[t[0]] && !drop[t[1]] && !drop[t[2]])
-        for(int i = 0; i < 3; ++i)
-          ++edge_faces[std::minmax(t[i], t[(i + 1) % 3])];
-    std::vector<int> border(s.points.size(), 0);
-    for(const auto& e : edge_faces)
-      if(e.second == 1) ++border[e.first.first], ++border[e.first.second];
-    for(std::size_t v = 0; v < s.points.size(); ++v)
-      if(!drop[v] && border[v] > 2) drop[v] = 1, again = true;
-  }
-  RT::Soup out;
-  std::vector<std::size_t> id(s.points.size(), std::size_t(-1));
-  std::vector<char> used(s.points.size(), 0);
-  for(const auto& t : s.triangles)
-    if(!drop[t[0]] && !drop[t[1]] && !drop[t[2]]) used[t[0]] = used[t[1]] = used[t[2]] = 1;
-  kept.clear();
-  for(std::size_t v = 0; v < s.points.size(); ++v)
-    if(used[v]) id[v] = out.points.size(), out.points.push_back(s.points[v]), kept.push_back(v);
-  for(const auto& t : s.triangles)
-    if(!drop[t[0]] && !drop[t[1]] && !drop[t[2]]) out.triangles.push_back({{id[t[0]], id[t[1]], id[t[2]]}});
-  return out;
-}
-
-// Ring distance of every vertex from `source` in a soup.
-std::vector<int> rings_from(const RT::Soup& s, std::size_t source)
-{
-  std::vector<std::vector<std::size_t> > adj(s.points.size());
-  for(const auto& t : s.triangles)
-    for(int i = 0; i < 3; ++i) adj[t[i]].push_back(t[(i + 1) % 3]), adj[t[(i + 1) % 3]].push_back(t[i]);
-  std::vector<int> d(s.points.size(), -1);
-  std::vector<std::size_t> q(1, source);
-  d[source] = 0;
-  for(std::size_t i = 0; i < q.size(); ++i)
-    for(std::size_t u : adj[q[i]])
-      if(d[u] == -1) d[u] = d[q[i]] + 1, q.push_back(u);
-  return d;
 }
 
 std::size_t cycles(const RS::Skeleton_result<Mesh>& r) { return RS::number_of_independent_cycles(r.skeleton); }
@@ -555,18 +484,7 @@ TEST_CASE("Kinematic Reeb graph: noise, a hole, a missing limb; and k = 100 agai
 
   // Uniform noise of +-0.25 mean edge length on every coordinate.
   {
-    double h = 0.;
-    std::size_t count = 0;
-    for(const auto& t : cat.triangles)
-      for(int i = 0; i < 3; ++i) h += std::sqrt(CGAL::squared_distance(cat.points[t[i]], cat.points[t[(i + 1) % 3]])), ++count;
-    h /= double(count);
-    RT::Soup noisy = cat;
-    RT::Seeded_random rnd(5u);
-    for(Point& p : noisy.points) {
-      const double dx = (2. * rnd.uniform() - 1.) * 0.25 * h, dy = (2. * rnd.uniform() - 1.) * 0.25 * h,
-                   dz = (2. * rnd.uniform() - 1.) * 0.25 * h;
-      p = Point(p.x() + dx, p.y() + dy, p.z() + dz);
-    }
+    const RT::Soup noisy = RT::with_uniform_noise(cat, 0.25, 5u);
     std::vector<std::size_t> all(n);
     std::iota(all.begin(), all.end(), std::size_t(0));
     // The issue asks for 0.9; measured 0.82: the noise adds two feature
