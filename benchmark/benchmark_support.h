@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <dirent.h>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,27 @@ inline std::string json_escape(const std::string& text)
     out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
   }
   return out;
+}
+
+/// The items of a comma-separated list option ("a,b,,c": a, b, c).
+inline std::vector<std::string> split_list(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for(std::string item; std::getline(in, item, ',');)
+    if(!item.empty()) out.push_back(item);
+  return out;
+}
+
+/// The value of the option `argv[i]`, which moves `i` onto it; without one,
+/// exits with status 2 after a line naming `program` and the option.
+inline std::string option_value(int argc, char** argv, int& i, const char* program)
+{
+  if(i + 1 >= argc) {
+    std::fprintf(stderr, "%s: %s needs a value\n", program, argv[i]);
+    std::exit(2);
+  }
+  return argv[++i];
 }
 
 /// Seconds elapsed since `t` on the steady clock.

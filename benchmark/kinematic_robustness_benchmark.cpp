@@ -42,12 +42,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <numeric>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -126,15 +124,6 @@ void print(const std::string& mesh, const Rule& rule, std::size_t vertices, long
   std::fflush(stdout);
 }
 
-std::vector<std::string> split_list(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for(std::string item; std::getline(in, item, ',');)
-    if(!item.empty()) out.push_back(item);
-  return out;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -147,17 +136,11 @@ int main(int argc, char** argv)
   std::vector<std::string> factors = {"0.2", "0.5", "1"};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        std::fprintf(stderr, "kinematic_robustness_benchmark: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto value = [&] { return B::option_value(argc, argv, i, "kinematic_robustness_benchmark"); };
     if(a == "--split") split = value();
     else if(a == "--seeds") seeds = std::stoul(value());
     else if(a == "--faces") faces = std::stod(value());
-    else if(a == "--persistence") factors = split_list(value());
+    else if(a == "--persistence") factors = B::split_list(value());
     else if(a == "--no-shapes") shapes = false;
     else dir = a;
   }

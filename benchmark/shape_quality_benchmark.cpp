@@ -84,16 +84,6 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 using RS::benchmark::seconds_since;
 typedef std::chrono::steady_clock Clock;
 
-std::vector<std::string> split_list(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string x;
-  while(std::getline(in, x, ','))
-    if(!x.empty()) out.push_back(x);
-  return out;
-}
-
 std::string group_of(const std::string& variant)
 {
   if(variant.rfind("noise", 0) == 0) return "noisy";
@@ -471,20 +461,14 @@ int main(int argc, char** argv)
   for(const T::Shape_variant v : T::all_shape_variants()) variants.push_back(T::to_string(v));
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        std::fprintf(stderr, "shape_quality_benchmark: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto value = [&] { return RS::benchmark::option_value(argc, argv, i, "shape_quality_benchmark"); };
     if(a == "--split") split = value();
     else if(a == "--seeds") seeds = std::stoul(value());
-    else if(a == "--families") families = split_list(value());
-    else if(a == "--variants") variants = split_list(value());
+    else if(a == "--families") families = RS::benchmark::split_list(value());
+    else if(a == "--variants") variants = RS::benchmark::split_list(value());
     else if(a == "--faces") faces = std::stod(value());
     else if(a == "--compositions") compositions = true;
-    else if(a == "--merge-sweep") merge_settings = split_list(value());
+    else if(a == "--merge-sweep") merge_settings = RS::benchmark::split_list(value());
     else if(a == "--rules") rules = value();
     else if(a == "--exact-max-vertices") exact_max = std::stoul(value());
     else if(a == "--dump") dump_dir = value();
