@@ -61,19 +61,33 @@ class Disk_measure
 public:
   typedef Mesh_arrays::index index;
 
-  Disk_measure(const Mesh_arrays& a, const Triangle_arrays& t)
-    : a_(a), t_(t), stamp_(t.number_of_faces(), 0u), whole_(t.number_of_faces())
+  /// What a face inside a disk adds to it.
+  struct Whole_face
   {
-    // A face inside a disk adds its own area and moment: computed once here
-    // rather than for every disk that holds it (they were most of the cost).
+    double area = 0.;
+    Vec3 moment{{0., 0., 0.}}; // area times centroid
+    bool boundary = false;     // a side on the mesh boundary
+  };
+
+  /// Every face's `Whole_face`: computed once for all the disks and threads
+  /// (recomputed for every disk that holds a face, they were most of the cost).
+  static std::vector<Whole_face> whole_faces(const Mesh_arrays& a, const Triangle_arrays& t)
+  {
+    std::vector<Whole_face> whole(t.number_of_faces());
     for(index f = 0; f < t.number_of_faces(); ++f) {
       const auto& fv = t.vertex[f];
       Integral_invariant_sample s;
-      add_triangle(a.point[fv[0]], a.point[fv[1]], a.point[fv[2]], 1., s, whole_[f].moment);
-      whole_[f].area = s.area;
-      for(int e = 0; e < 3; ++e) whole_[f].boundary = whole_[f].boundary || t.neighbour[f][e] < 0;
+      add_triangle(a.point[fv[0]], a.point[fv[1]], a.point[fv[2]], 1., s, whole[f].moment);
+      whole[f].area = s.area;
+      for(int e = 0; e < 3; ++e) whole[f].boundary = whole[f].boundary || t.neighbour[f][e] < 0;
     }
+    return whole;
   }
+
+  /// `whole`: `whole_faces(a, t)`, kept by reference.
+  Disk_measure(const Mesh_arrays& a, const Triangle_arrays& t, const std::vector<Whole_face>& whole)
+    : a_(a), t_(t), stamp_(t.number_of_faces(), 0u), whole_(whole)
+  {}
 
   /// The disks of every radius of `r` (increasing) at once.  `d`: the
   /// front's values (finite on every vertex next to one below `r.back()`);
@@ -173,14 +187,8 @@ private:
 
   const Mesh_arrays& a_;
   const Triangle_arrays& t_;
-  struct Whole_face
-  {
-    double area = 0.;
-    Vec3 moment{{0., 0., 0.}}; // area times centroid
-    bool boundary = false;     // a side on the mesh boundary
-  };
   std::vector<unsigned> stamp_;
-  std::vector<Whole_face> whole_;
+  const std::vector<Whole_face>& whole_;
   unsigned round_ = 0;
   std::vector<double> d_min2_;
   std::vector<Vec3> moment_;
@@ -409,6 +417,8 @@ private:
   {
     const index n = this->triangles().number_of_vertices;
     const internal::Fs_fans fans(this->triangles(), internal::fs_edge_lengths(this->arrays(), embedding_));
+    const std::vector<internal::Disk_measure::Whole_face> whole =
+      internal::Disk_measure::whole_faces(this->arrays(), this->triangles());
     samples_.assign(radii_.size(), std::vector<Integral_invariant_sample>(n));
     centres_.assign(radii_.size(), std::size_t(n));
     ball_centres_.assign(radii_.size(), std::size_t(n));
@@ -437,7 +447,7 @@ private:
       }
       std::vector<Integral_invariant_sample> out;
       if(!exact.empty()) {
-        measure_centres(fans, nullptr, n, exact, threads, which, out, nullptr, 0.);
+        measure_centres(fans, whole, nullptr, n, exact, threads, which, out, nullptr, 0.);
         for(std::size_t k = 0; k < radii_.size(); ++k)
           if(exact_of[rank_[k]] < exact.size())
             for(index v = 0; v < n; ++v) store(out[std::size_t(v) * exact.size() + exact_of[rank_[k]]], which, samples_[k][v]);
@@ -457,7 +467,7 @@ private:
         const double spacing = sampling_ * sorted_[j];
         const std::vector<index> centres =
           ball ? internal::poisson_sample(flood, order, spacing) : internal::poisson_sample(marcher, order, spacing);
-        measure_centres(fans, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, which, out,
+        measure_centres(fans, whole, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, which, out,
                         &weights, reach_factor() * spacing);
         spread(weights, out, spread_out);
         for(std::size_t k = 0; k < radii_.size(); ++k)
@@ -506,10 +516,12 @@ private:
   // The disks of the radii `r` (increasing) about `count` centres (centre i
   // is `(*centres)[i]`, or vertex i without a list): out[i * r.size() + j].
   // With `weights`, (*weights)[i] gets the weights of centre i (`add_weights`,
-  // in the metric of the disks measured).  Blocks of consecutive centres
+  // in the metric of the disks measured).  `whole`: `Disk_measure::whole_faces`,
+  // shared by the threads.  Blocks of consecutive centres
   // (close on the mesh: warm caches), interleaved over the threads; each
   // slot is written once.
-  void measure_centres(const internal::Fs_fans& fans, const std::vector<index>* centres, index count,
+  void measure_centres(const internal::Fs_fans& fans, const std::vector<internal::Disk_measure::Whole_face>& whole,
+                       const std::vector<index>* centres, index count,
                        const std::vector<double>& r, int threads, Disks which, std::vector<Integral_invariant_sample>& out,
                        std::vector<std::vector<std::pair<index, double> > >* weights, double reach) const
   {
@@ -523,7 +535,7 @@ private:
     auto work = [&](int first_block, int stride) {
       internal::Fs_marcher marcher(fans);
       internal::Ball_flood flat_marcher(a, t); // the Euclidean disks of the mean curvature
-      internal::Disk_measure disk(a, t);
+      internal::Disk_measure disk(a, t, whole);
       std::vector<Integral_invariant_sample> flat(nr);
       for(index b = index(first_block) * block; b < count; b += index(stride) * block)
         for(index i = b; i < (std::min)(count, b + block); ++i) {
