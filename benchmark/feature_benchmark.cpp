@@ -141,14 +141,11 @@ int main(int argc, char** argv)
               << t_fs / t_cgal << "}, \"remeshed_vertices\": {\"fs\": " << num_vertices(fs) << ", \"cgal\": "
               << num_vertices(uniform) << "}";
     // The share of the vertices the invariants were measured at, per radius
-    // (1 = exact; `invariant_sampling`): fs disks, then balls of H.
-    std::cout << ", \"invariant_centres\": {\"fs\": [";
+    // (1 = exact; `invariant_sampling`).
+    std::cout << ", \"invariant_centres\": [";
     for(std::size_t k = 0; k < invariants.radii().size(); ++k)
       std::cout << (k ? ", " : "") << double(invariants.number_of_centres(k)) / double(num_vertices(m));
-    std::cout << "], \"ball\": [";
-    for(std::size_t k = 0; k < invariants.radii().size(); ++k)
-      std::cout << (k ? ", " : "") << double(invariants.number_of_ball_centres(k)) / double(num_vertices(m));
-    std::cout << "]}}" << std::endl;
+    std::cout << "]}" << std::endl;
   }
   return 0;
 }

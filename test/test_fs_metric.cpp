@@ -153,8 +153,56 @@ TEST_CASE("integral invariants on a sphere: d_min / r and f_com", "[fs_metric][i
     // is 0.995 and 1 % of error in it doubles kappa).
     if(w >= 0.2)
       for(const auto& s : ii.samples()[1]) CHECK(s.kappa == Approx(2.).epsilon(0.25));
-    // The Euclidean disks' mean curvature: convex, 2 per unit length.
-    for(const auto& s : ii.samples()[1]) CHECK(s.mean_curvature == Approx(2.).epsilon(0.1));
+    // The mean curvature, from the fs disks and from the Euclidean balls of
+    // the classification: convex, 2 per unit length.
+    const auto& e = ii.embedding();
+    const RS::internal::Ball_mean_curvature ball(ii.arrays(), ii.triangles(), e.normal,
+                                                 ii.relative_radii()[1] * e.unit, e.unit);
+    for(std::size_t v = 0; v < num_vertices(m); ++v) {
+      CHECK(ii.samples()[1][v].mean_curvature == Approx(2.).epsilon(0.1));
+      CHECK(ball[RS::Mesh_arrays::index(v)] == Approx(2.).epsilon(0.1));
+    }
+  }
+}
+
+// Why the classification measures a crease's convexity in Euclidean balls:
+// one ring beside a sharp edge, the fs disk stays on its side of the edge
+// (the normals jump across it, which is far in the fs metric) and sees a
+// plane, while the ball reaches across and sees the edge bend.
+TEST_CASE("beside a crease, Euclidean balls see it bend and fs disks do not", "[fs_metric][invariants]")
+{
+  for(bool graded : {true, false}) {
+    const T::Lathe l = T::filleted_lathe(1., 0.5, 0.6, 1.3, {{0., 0., 0., 0.}}, 0.04, graded);
+    const Mesh m = T::soup_to_mesh<Mesh>(l.soup);
+    const RS::Integral_invariants<Mesh> ii(m);
+    const auto& e = ii.embedding();
+    const RS::internal::Ball_mean_curvature ball(ii.arrays(), ii.triangles(), e.normal,
+                                                 ii.relative_radii()[1] * e.unit, e.unit);
+    // -1 far, else 1 convex / 0 concave: on a crease, or (`beside`) one ring from it.
+    std::vector<int> on(num_vertices(m), -1), beside(num_vertices(m), -1);
+    for(const auto& c : l.crease_edges)
+      for(std::size_t v : c.first) on[v] = c.second;
+    for(auto f : faces(m)) {
+      int kind = -1;
+      for(auto v : vertices_around_face(halfedge(f, m), m)) kind = on[v] >= 0 ? on[v] : kind;
+      if(kind >= 0)
+        for(auto v : vertices_around_face(halfedge(f, m), m))
+          if(on[v] < 0) beside[v] = kind;
+    }
+    // Decided as the classification decides (|H| of at least 2 per unit length) and right.
+    std::size_t n = 0, by_ball = 0, by_disk = 0;
+    for(std::size_t v = 0; v < num_vertices(m); ++v) {
+      if(beside[v] < 0) continue;
+      auto right = [&](double h) { return std::abs(h) >= 2. && (h > 0.) == (beside[v] == 1); };
+      ++n;
+      by_ball += right(ball[RS::Mesh_arrays::index(v)]);
+      by_disk += right(ii.samples()[1][v].mean_curvature);
+    }
+    INFO((graded ? "CAD tessellation" : "isotropic mesh") << ": " << n << " vertices beside a crease, " << by_ball
+                                                          << " right by the ball, " << by_disk << " by the fs disk");
+    REQUIRE(n > 100);
+    CHECK(by_ball >= 0.95 * double(n));
+    CHECK(by_disk < 0.5 * double(n));
   }
 }
 
@@ -246,6 +294,36 @@ TEST_CASE("sampled integral invariants: invariant under rigid motion, scale and 
   }
 }
 
+// One thread samples the centres and measures their disks with one march
+// each; more threads sample first and measure in parallel.  Both must give
+// the same centres and the same invariants, bit for bit.  A march to r can
+// bring a vertex below the spacing after its front has passed it (an
+// update across an obtuse triangle), so on this isosurface mesh a cover
+// taken from the whole march to r picks other centres.
+TEST_CASE("sampled integral invariants: one thread and two give the same output", "[fs_metric][invariants]")
+{
+  const T::Soup soup = T::detail::marching_tetrahedra(
+    [](const T::detail::Vec& q) { return q.x * q.x / 1.44 + q.y * q.y + q.z * q.z / 0.49 - 1.; }, T::detail::Vec{-1.5, -1.3, -1.},
+    T::detail::Vec{1.5, 1.3, 1.}, 0.035);
+  const Mesh m = T::soup_to_mesh<Mesh>(soup);
+  const auto p = RS::parameters::fs_weight(0.1).invariant_radii(std::vector<double>{0.03, 0.06, 0.1});
+  const RS::Integral_invariants<Mesh> one(m, p.number_of_threads(1)), two(m, p.number_of_threads(2));
+  for(std::size_t k = 0; k < one.samples().size(); ++k) {
+    INFO("radius " << k << ": " << one.number_of_centres(k) << " and " << two.number_of_centres(k) << " centres of "
+                   << num_vertices(m));
+    if(k > 0) CHECK(one.number_of_centres(k) < num_vertices(m) / 2); // sampled
+    CHECK(one.number_of_centres(k) == two.number_of_centres(k));
+    std::size_t differ = 0;
+    for(std::size_t v = 0; v < num_vertices(m); ++v) {
+      const auto &a = one.samples()[k][v], &b = two.samples()[k][v];
+      differ += a.area != b.area || a.length != b.length || a.compactness != b.compactness ||
+                a.distance_ratio != b.distance_ratio || a.kappa != b.kappa || a.mean_curvature != b.mean_curvature ||
+                a.open != b.open;
+    }
+    CHECK(differ == 0u);
+  }
+}
+
 // Sampled centres (the default `invariant_sampling`) against every vertex
 // (`invariant_sampling(0)`): the spread invariants must stay within the
 // stated tolerances of the exact ones, and the classification's CAD scores
@@ -260,7 +338,6 @@ TEST_CASE("sampled integral invariants agree with the exact ones", "[fs_metric][
   for(std::size_t k = 0; k < 2; ++k) {
     INFO("radius " << k);
     CHECK(fast.number_of_centres(k) < num_vertices(m) / 4); // the sampled path ran
-    CHECK(fast.number_of_ball_centres(k) < num_vertices(m) / 4);
     CHECK(exact.number_of_centres(k) == num_vertices(m));
     double ratio = 0., fcom = 0., h = 0.;
     for(std::size_t v = 0; v < num_vertices(m); ++v) {

@@ -28,6 +28,7 @@
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -45,10 +46,10 @@ struct Integral_invariant_sample
   double compactness = 0.;    ///< f_com = A / L^2 (0 when L = 0)
   double distance_ratio = 1.; ///< d_min / r, in (0, 1]
   double kappa = 0.;          ///< kappa_max = sqrt((r / d_min)^2 - 1) / w, in 1 / unit length (0 when w = 0)
-  /// H, from the height of the centroid of the surface inside the
-  /// *Euclidean* ball of the same radius about the vertex (the part a path
-  /// inside the ball reaches; an fs disk beside a sharp edge stops at the
-  /// edge and cannot see it bend), in 1 / unit length; > 0 convex.
+  /// H, from the height of the centroid of the disk above the tangent
+  /// plane, in 1 / unit length; > 0 convex.  Beside a sharp edge the fs disk
+  /// stops at the edge and cannot see it bend: the classification measures
+  /// a crease's convexity in Euclidean balls instead (`internal::Ball_mean_curvature`).
   double mean_curvature = 0.;
   bool open = false;          ///< the disk reaches the mesh boundary (L, f_com are then too small)
 };
@@ -61,12 +62,14 @@ class Disk_measure
 public:
   typedef Mesh_arrays::index index;
 
-  /// What a face inside a disk adds to it.
+  /// What a face inside a disk adds to it, with its corners: all a disk
+  /// reads of a face in one place (the faces are visited in no memory order).
   struct Whole_face
   {
     double area = 0.;
     Vec3 moment{{0., 0., 0.}}; // area times centroid
-    bool boundary = false;     // a side on the mesh boundary
+    std::array<index, 3> vertex{{0, 0, 0}};
+    bool boundary = false; // a side on the mesh boundary
   };
 
   /// Every face's `Whole_face`: computed once for all the disks and threads
@@ -79,6 +82,7 @@ public:
       Integral_invariant_sample s;
       add_triangle(a.point[fv[0]], a.point[fv[1]], a.point[fv[2]], 1., s, whole[f].moment);
       whole[f].area = s.area;
+      whole[f].vertex = fv;
       for(int e = 0; e < 3; ++e) whole[f].boundary = whole[f].boundary || t.neighbour[f][e] < 0;
     }
     return whole;
@@ -92,6 +96,9 @@ public:
   /// The disks of every radius of `r` (increasing) at once.  `d`: the
   /// front's values (finite on every vertex next to one below `r.back()`);
   /// `touched`: the vertices with finite values; `n`: the unit normal at `v`.
+  /// `Boundary = false` measures A and H only (L, d_min and `open` keep
+  /// their defaults): all the Euclidean balls of H need.
+  template <bool Boundary = true>
   void measure(index v, const Vec3& n, const std::vector<double>& r, const std::vector<double>& d,
                const std::vector<index>& touched, Integral_invariant_sample* out)
   {
@@ -101,25 +108,37 @@ public:
     d_min2_.assign(nr, infinity());
     moment_.assign(nr, Vec3{{0., 0., 0.}});
     for(std::size_t k = 0; k < nr; ++k) out[k] = Integral_invariant_sample();
+    // Raw pointers in locals: the loop stores doubles, and the compiler
+    // would otherwise reload the vectors' data after every store.
+    const double* const dd = d.data();
+    const double* const rr = r.data();
+    const index* const face_begin = t_.face_begin.data();
+    const index* const faces_around = t_.faces_around.data();
+    const Whole_face* const wf = whole_.data();
+    unsigned* const stamp = stamp_.data();
+    Vec3* const moment = moment_.data();
+    double* const d_min2 = d_min2_.data();
+    const double outer = r.back();
+    const unsigned round = round_;
     for(index u : touched) {
-      if(!(d[u] < r.back())) continue;
-      for(index j = t_.face_begin[u]; j < t_.face_begin[u + 1]; ++j) {
-        const index f = t_.faces_around[j];
-        if(stamp_[f] == round_) continue;
-        stamp_[f] = round_;
-        const auto& fv = t_.vertex[f];
-        const double lowest = (std::min)(d[fv[0]], (std::min)(d[fv[1]], d[fv[2]]));
-        const double highest = (std::max)(d[fv[0]], (std::max)(d[fv[1]], d[fv[2]]));
-        const Whole_face& whole = whole_[f];
+      if(!(dd[u] < outer)) continue;
+      for(index j = face_begin[u]; j < face_begin[u + 1]; ++j) {
+        const index f = faces_around[j];
+        if(stamp[f] == round) continue;
+        stamp[f] = round;
+        const Whole_face& whole = wf[f];
+        const double df[3] = {dd[whole.vertex[0]], dd[whole.vertex[1]], dd[whole.vertex[2]]};
+        const double lowest = (std::min)(df[0], (std::min)(df[1], df[2]));
+        const double highest = (std::max)(df[0], (std::max)(df[1], df[2]));
         for(std::size_t k = 0; k < nr; ++k) {
-          if(!(lowest < r[k])) continue;
-          if(!(highest < r[k])) {
-            clip(f, r[k], d, o, out[k], moment_[k], d_min2_[k]);
+          if(!(lowest < rr[k])) continue;
+          if(!(highest < rr[k])) {
+            clip<Boundary>(f, whole, df, rr[k], o, out[k], moment[k], d_min2[k]);
             continue;
           }
           out[k].area += whole.area;
-          moment_[k] = moment_[k] + whole.moment;
-          out[k].open = out[k].open || whole.boundary;
+          moment[k] = moment[k] + whole.moment;
+          if(Boundary) out[k].open = out[k].open || whole.boundary;
         }
       }
     }
@@ -136,38 +155,42 @@ public:
   }
 
 private:
-  void clip(index f, double r, const std::vector<double>& d, const Vec3& o, Integral_invariant_sample& s,
+  // The part of face `f` (`whole`, its corners' values `df`) inside the disk of radius r.
+  template <bool Boundary>
+  void clip(index f, const Whole_face& whole, const double* df, double r, const Vec3& o, Integral_invariant_sample& s,
             Vec3& moment, double& d_min2) const
   {
-    const auto& fv = t_.vertex[f];
+    const auto& fv = whole.vertex;
     int inside = 0;
-    for(int i = 0; i < 3; ++i) inside += d[fv[i]] < r;
+    for(int i = 0; i < 3; ++i) inside += df[i] < r;
     // The lone vertex k (inside if inside == 1, outside if inside == 2) and
     // the cut points pa, pb at fractions ta, tb of its sides; the corner
     // triangle (p_k, pa, pb) has ta tb times the face's area (no cross product).
     int k = 0;
     for(int i = 0; i < 3; ++i)
-      if((d[fv[i]] < r) == (inside == 1)) k = i;
-    const index vk = fv[k], vi = fv[(k + 1) % 3], vj = fv[(k + 2) % 3];
+      if((df[i] < r) == (inside == 1)) k = i;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const index vk = fv[k], vi = fv[i], vj = fv[j];
     const Vec3& pk = a_.point[vk];
     const Vec3 ei = a_.point[vi] - pk, ej = a_.point[vj] - pk;
-    const double ta = fraction(d[vk], d[vi], r), tb = fraction(d[vk], d[vj], r);
+    const double ta = fraction(df[k], df[i], r), tb = fraction(df[k], df[j], r);
     const Vec3 pa = pk + ta * ei, pb = pk + tb * ej;
-    const double corner = ta * tb * whole_[f].area;
+    const double corner = ta * tb * whole.area;
     const Vec3 corner_moment = (corner / 3.) * (pk + pa + pb);
     if(inside == 1) {
       s.area += corner;
       moment = moment + corner_moment;
     } else {
-      s.area += whole_[f].area - corner;
-      moment = moment + (whole_[f].moment - corner_moment);
+      s.area += whole.area - corner;
+      moment = moment + (whole.moment - corner_moment);
     }
+    if(!Boundary) return;
     s.length += norm(pb - pa);
     // The cut points lie on the circle; the chord between them inside it.
     d_min2 = (std::min)(d_min2, (std::min)(dot(pa - o, pa - o), dot(pb - o, pb - o)));
-    if(whole_[f].boundary)
+    if(whole.boundary)
       for(int e = 0; e < 3; ++e) // a side on the mesh boundary with a part inside the disk
-        if(t_.neighbour[f][e] < 0 && (d[fv[e]] < r || d[fv[(e + 1) % 3]] < r)) s.open = true;
+        if(t_.neighbour[f][e] < 0 && (df[e] < r || df[(e + 1) % 3] < r)) s.open = true;
   }
 
   // Where the value r lies on a side whose ends have values dp, dq (linear).
@@ -194,7 +217,7 @@ private:
   std::vector<Vec3> moment_;
 };
 
-/// The Euclidean disks of the mean curvature: the vertices within distance
+/// The Euclidean balls of a crease's mean curvature: the vertices within distance
 /// `radius` of `v` in R^3 that a path of such vertices reaches, and their
 /// neighbours, with d = |x_u - x_v| (what `Disk_measure` reads).  A
 /// breadth-first flood with no heap and no unfolding: on a smooth surface
@@ -235,6 +258,50 @@ private:
   std::vector<index> touched_;
 };
 
+/// H at one radius from the Euclidean ball about each vertex (SPEC 4.6's
+/// profile convexity), measured on first use and kept.  Why a ball and
+/// not the fs disk: beside a sharp edge the fs disk stops at the edge and
+/// cannot see it bend, while the ball reaches across it.  Why on demand:
+/// the classification reads H only on its feature faces, a small part of
+/// the mesh, and measuring a ball at every vertex cost about as much as
+/// the three fs disks together.  `operator[]` and `value_type` let it stand
+/// where a vector of values does (`Canonical_order::corner_sum`).
+class Ball_mean_curvature
+{
+public:
+  typedef Mesh_arrays::index index;
+  typedef double value_type;
+
+  /// `normal`: unit normals by vertex; `radius` in the arrays' unit; H is
+  /// written in 1 / `unit`.
+  Ball_mean_curvature(const Mesh_arrays& a, const Triangle_arrays& t, const std::vector<Vec3>& normal, double radius,
+                      double unit)
+    : normal_(normal), radius_(1, radius), unit_(unit), whole_(Disk_measure::whole_faces(a, t)), flood_(a, t),
+      disk_(a, t, whole_), h_(std::size_t(t.number_of_vertices), 0.), done_(std::size_t(t.number_of_vertices), 0)
+  {}
+
+  double operator[](index v) const
+  {
+    if(!done_[v]) {
+      Integral_invariant_sample s;
+      flood_.run(v, radius_[0]);
+      disk_.measure<false>(v, normal_[v], radius_, flood_.distance(), flood_.touched(), &s);
+      h_[v] = s.mean_curvature * unit_, done_[v] = 1;
+    }
+    return h_[v];
+  }
+
+private:
+  const std::vector<Vec3>& normal_;
+  std::vector<double> radius_;
+  double unit_;
+  std::vector<Disk_measure::Whole_face> whole_; // before `disk_`, which keeps it by reference
+  mutable Ball_flood flood_;
+  mutable Disk_measure disk_;
+  mutable std::vector<double> h_;
+  mutable std::vector<char> done_;
+};
+
 inline void check_invariant_radii(const std::vector<double>& radii)
 {
   if(radii.empty()) throw Bad_input(Input_problem::invalid_parameter, "invariant_radii is empty");
@@ -270,9 +337,8 @@ inline void check_invariant_radii(const std::vector<double>& radii)
 /// geometry, `internal::poisson_sample`), and every vertex takes the mean of
 /// the centres within 1.5 s r, weighted by (1 - (d / 1.5 s r)^2)^2 on their
 /// distance d: about n / s^2 disks' worth of work per radius whatever the
-/// density.  The fs disks are sampled and weighted in the fs metric (the
-/// spreading does not cross sharp edges, which are far in it), the
-/// Euclidean balls of the mean curvature in R^3 with the mean edge of R^3.
+/// density.  The disks are sampled and weighted in the fs metric (the
+/// spreading does not cross sharp edges, which are far in it).
 /// `invariant_sampling(0)` measures every vertex at every radius (the exact
 /// invariants; `test_fs_metric.cpp` checks the sampled ones against them).
 /// The greedy sample visits the vertices outermost first from the area
@@ -309,9 +375,8 @@ public:
   /// fraction of r (see the class comment); 0 measures every vertex.
   static double default_sampling() { return 0.6; }
   /// A radius is sampled only where the spacing of its centres is at least
-  /// this many mean edges (fs edges for the fs disks, R^3 edges for the
-  /// balls of H): below, sampling saves little, and such meshes are coarse
-  /// enough for the exact invariants to be cheap.
+  /// this many mean fs edges: below, sampling saves little, and such meshes
+  /// are coarse enough for the exact invariants to be cheap.
   static double sampling_threshold() { return 1.5; }
   /// The weights of a centre reach this many spacings.
   static double reach_factor() { return 1.5; }
@@ -351,8 +416,6 @@ public:
   /// How many centres the invariants of radius `k` were measured at: the
   /// number of vertices where the radius is measured exactly (`invariant_sampling`).
   std::size_t number_of_centres(std::size_t k) const { return centres_[k]; }
-  /// The same for the Euclidean balls of the mean curvature.
-  std::size_t number_of_ball_centres(std::size_t k) const { return ball_centres_[k]; }
 
   const std::vector<double>& relative_radii() const { return relative_; }
   /// Absolute fs radii (input units).
@@ -361,11 +424,6 @@ public:
   const internal::Fs_embedding& embedding() const { return embedding_; }
 
 private:
-  // Which disks `measure_centres` measures: the fs disks (all but H), the
-  // Euclidean balls (H only), or both.  With w = 0 there are no balls: the
-  // fs disks are geodesic disks and give H too.
-  enum class Disks { fs_and_ball, fs, ball };
-
   template <class NamedParameters>
   void setup(const NamedParameters& np)
   {
@@ -421,73 +479,53 @@ private:
       internal::Disk_measure::whole_faces(this->arrays(), this->triangles());
     samples_.assign(radii_.size(), std::vector<Integral_invariant_sample>(n));
     centres_.assign(radii_.size(), std::size_t(n));
-    ball_centres_.assign(radii_.size(), std::size_t(n));
-    // The fs disks of a radius are sampled where the spacing of their
-    // centres is at least `sampling_threshold()` mean fs edges; the
-    // Euclidean balls of the mean curvature (w > 0 only: with w = 0 the fs
-    // disks give H) where it is that many mean edges of R^3.  The others are
-    // measured at every vertex, all their radii in one march.
+    // A radius is sampled where the spacing of its centres is at least
+    // `sampling_threshold()` mean fs edges; the others are measured at every
+    // vertex, all of them in one march.
     double fs_edge = 0.;
     for(const auto& c : fans.corner) fs_edge += c.up;
     fs_edge /= double((std::max)(std::size_t(1), fans.corner.size()));
-    const bool balls = embedding_.normal_weight() > 0.;
-    const double h[2] = {fs_edge, edge_};
-    std::vector<index> order; // the vertices in `rigid_order`, once a radius is sampled
-    for(int ball = 0; ball < (balls ? 2 : 1); ++ball) {
-      const Disks which = ball ? Disks::ball : (balls ? Disks::fs : Disks::fs_and_ball);
-      std::vector<double> exact;
-      std::vector<std::size_t> exact_of(sorted_.size(), sorted_.size()), sampled;
-      for(std::size_t j = 0; j < sorted_.size(); ++j) {
-        if(sampling_ > 0. && sampling_ * sorted_[j] >= sampling_threshold() * h[ball]) {
-          sampled.push_back(j);
-        } else {
-          exact_of[j] = exact.size();
-          exact.push_back(sorted_[j]);
-        }
-      }
-      std::vector<Integral_invariant_sample> out;
-      if(!exact.empty()) {
-        measure_centres(fans, whole, nullptr, n, exact, threads, which, out, nullptr, 0.);
-        for(std::size_t k = 0; k < radii_.size(); ++k)
-          if(exact_of[rank_[k]] < exact.size())
-            for(index v = 0; v < n; ++v) store(out[std::size_t(v) * exact.size() + exact_of[rank_[k]]], which, samples_[k][v]);
-      }
-      if(sampled.empty()) continue;
-      // Sampled radii: centres in an order fixed by the geometry, spaced in
-      // the metric of their disks (each varies at the scale r in its own).
-      if(order.empty()) {
-        const internal::Canonical_order canonical(this->arrays(), this->triangles());
-        order = internal::rigid_order(this->arrays(), this->triangles(), canonical);
-      }
-      internal::Fs_marcher marcher(fans);
-      internal::Ball_flood flood(this->arrays(), this->triangles());
-      std::vector<std::vector<std::pair<index, double> > > weights;
-      std::vector<Integral_invariant_sample> spread_out;
-      for(std::size_t j : sampled) {
-        const double spacing = sampling_ * sorted_[j];
-        const std::vector<index> centres =
-          ball ? internal::poisson_sample(flood, order, spacing) : internal::poisson_sample(marcher, order, spacing);
-        measure_centres(fans, whole, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, which, out,
-                        &weights, reach_factor() * spacing);
-        spread(weights, out, spread_out);
-        for(std::size_t k = 0; k < radii_.size(); ++k)
-          if(rank_[k] == j) {
-            (ball ? ball_centres_ : centres_)[k] = centres.size();
-            for(index v = 0; v < n; ++v) store(spread_out[v], which, samples_[k][v]);
-          }
+    std::vector<double> exact;
+    std::vector<std::size_t> exact_of(sorted_.size(), sorted_.size()), sampled;
+    for(std::size_t j = 0; j < sorted_.size(); ++j) {
+      if(sampling_ > 0. && sampling_ * sorted_[j] >= sampling_threshold() * fs_edge) {
+        sampled.push_back(j);
+      } else {
+        exact_of[j] = exact.size();
+        exact.push_back(sorted_[j]);
       }
     }
-  }
-
-  // What a measure of `which` disks gives: H from the balls, the rest from the fs disks.
-  static void store(const Integral_invariant_sample& from, Disks which, Integral_invariant_sample& to)
-  {
-    if(which == Disks::ball) {
-      to.mean_curvature = from.mean_curvature;
-    } else {
-      const double h = to.mean_curvature;
-      to = from;
-      if(which == Disks::fs) to.mean_curvature = h;
+    std::vector<Integral_invariant_sample> out;
+    if(!exact.empty()) {
+      measure_centres(fans, whole, nullptr, n, exact, threads, out, nullptr, 0.);
+      for(std::size_t k = 0; k < radii_.size(); ++k)
+        if(exact_of[rank_[k]] < exact.size())
+          for(index v = 0; v < n; ++v) samples_[k][v] = out[std::size_t(v) * exact.size() + exact_of[rank_[k]]];
+    }
+    if(sampled.empty()) return;
+    // Sampled radii: centres in an order fixed by the geometry, spaced in
+    // the fs metric (the invariants of a disk vary at the scale r in it).
+    const internal::Canonical_order canonical(this->arrays(), this->triangles());
+    const std::vector<index> order = internal::rigid_order(this->arrays(), this->triangles(), canonical);
+    internal::Fs_marcher marcher(fans);
+    std::vector<std::vector<std::pair<index, double> > > weights;
+    std::vector<Integral_invariant_sample> spread_out;
+    std::vector<index> centres;
+    for(std::size_t j : sampled) {
+      const double spacing = sampling_ * sorted_[j];
+      if(threads == 1) {
+        sample_and_measure(fans, whole, order, spacing, sorted_[j], centres, out, weights, reach_factor() * spacing);
+      } else {
+        centres = internal::poisson_sample(marcher, order, spacing);
+        measure_centres(fans, whole, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, out,
+                        &weights, reach_factor() * spacing);
+      }
+      spread(weights, out, spread_out);
+      for(std::size_t k = 0; k < radii_.size(); ++k)
+        if(rank_[k] == j) {
+          centres_[k] = centres.size();
+          samples_[k] = spread_out;
+        }
     }
   }
 
@@ -502,8 +540,7 @@ private:
 
   // Weights (1 - (d / reach)^2)^2 of the vertices closer than `reach` to `v`
   // (reach <= the run's radius: `m` has their distances d).
-  template <class Marcher>
-  static void add_weights(const Marcher& m, double reach, std::vector<std::pair<index, double> >& w)
+  static void add_weights(const internal::Fs_marcher& m, double reach, std::vector<std::pair<index, double> >& w)
   {
     const std::vector<double>& d = m.distance();
     for(index u : m.touched())
@@ -515,49 +552,78 @@ private:
 
   // The disks of the radii `r` (increasing) about `count` centres (centre i
   // is `(*centres)[i]`, or vertex i without a list): out[i * r.size() + j].
-  // With `weights`, (*weights)[i] gets the weights of centre i (`add_weights`,
-  // in the metric of the disks measured).  `whole`: `Disk_measure::whole_faces`,
+  // With `weights`, (*weights)[i] gets the weights of centre i (`add_weights`).  `whole`: `Disk_measure::whole_faces`,
   // shared by the threads.  Blocks of consecutive centres
   // (close on the mesh: warm caches), interleaved over the threads; each
   // slot is written once.
   void measure_centres(const internal::Fs_fans& fans, const std::vector<internal::Disk_measure::Whole_face>& whole,
                        const std::vector<index>* centres, index count,
-                       const std::vector<double>& r, int threads, Disks which, std::vector<Integral_invariant_sample>& out,
+                       const std::vector<double>& r, int threads, std::vector<Integral_invariant_sample>& out,
                        std::vector<std::vector<std::pair<index, double> > >* weights, double reach) const
   {
     const Mesh_arrays& a = this->arrays();
     const internal::Triangle_arrays& t = this->triangles();
-    const bool balls = which != Disks::fs && embedding_.normal_weight() > 0.;
     const std::size_t nr = r.size();
     out.assign(std::size_t(count) * nr, Integral_invariant_sample());
     if(weights) weights->assign(std::size_t(count), {});
     const index block = 256;
     auto work = [&](int first_block, int stride) {
       internal::Fs_marcher marcher(fans);
-      internal::Ball_flood flat_marcher(a, t); // the Euclidean disks of the mean curvature
       internal::Disk_measure disk(a, t, whole);
-      std::vector<Integral_invariant_sample> flat(nr);
       for(index b = index(first_block) * block; b < count; b += index(stride) * block)
         for(index i = b; i < (std::min)(count, b + block); ++i) {
           const index v = centres ? (*centres)[std::size_t(i)] : i;
-          Integral_invariant_sample* s = out.data() + std::size_t(i) * nr;
-          if(which != Disks::ball) {
-            marcher.run(v, r.back());
-            disk.measure(v, embedding_.normal[v], r, marcher.distance(), marcher.touched(), s);
-            if(weights) add_weights(marcher, reach, (*weights)[std::size_t(i)]);
-          }
-          if(balls) {
-            flat_marcher.run(v, r.back());
-            disk.measure(v, embedding_.normal[v], r, flat_marcher.distance(), flat_marcher.touched(), flat.data());
-            if(weights && which == Disks::ball) add_weights(flat_marcher, reach, (*weights)[std::size_t(i)]);
-          }
-          for(std::size_t j = 0; j < nr; ++j) {
-            s[j].kappa = kappa_of(s[j].distance_ratio);
-            s[j].mean_curvature = (balls ? flat[j] : s[j]).mean_curvature * embedding_.unit;
-          }
+          marcher.run(v, r.back());
+          measure_disk(marcher, disk, v, r, out.data() + std::size_t(i) * nr);
+          if(weights) add_weights(marcher, reach, (*weights)[std::size_t(i)]);
         }
     };
     internal::run_in_threads(int((std::max)(index(1), (std::min)(index(threads), (count + block - 1) / block))), work);
+  }
+
+  // The disks of the radii `r` about `v` from the march `m` of `v` to r.back().
+  void measure_disk(const internal::Fs_marcher& m, internal::Disk_measure& disk, index v, const std::vector<double>& r,
+                    Integral_invariant_sample* s) const
+  {
+    disk.measure(v, embedding_.normal[v], r, m.distance(), m.touched(), s);
+    for(std::size_t j = 0; j < r.size(); ++j) {
+      s[j].kappa = kappa_of(s[j].distance_ratio);
+      s[j].mean_curvature *= embedding_.unit;
+    }
+  }
+
+  // One thread: the greedy sample of `internal::poisson_sample` at `spacing`
+  // and the disks of radius `r` about its centres (out[i], weights[i] as in
+  // `measure_centres`), one march per centre instead of two.  The march to
+  // r that measures a centre's disk also gives its cover: the vertices it
+  // accepts before its front first passes `spacing` are those, with the same
+  // values, of `poisson_sample`'s run to `spacing` (later ones may still fall
+  // below `spacing`: `Fs_marcher::acceptance_order`), so the centres and the output
+  // are those of the threaded path.
+  void sample_and_measure(const internal::Fs_fans& fans, const std::vector<internal::Disk_measure::Whole_face>& whole,
+                          const std::vector<index>& order, double spacing, double r, std::vector<index>& centres,
+                          std::vector<Integral_invariant_sample>& out,
+                          std::vector<std::vector<std::pair<index, double> > >& weights, double reach) const
+  {
+    internal::Fs_marcher marcher(fans);
+    internal::Disk_measure disk(this->arrays(), this->triangles(), whole);
+    const std::vector<double> radius(1, r);
+    std::vector<double> cover(order.size(), internal::infinity());
+    centres.clear(), out.clear(), weights.clear();
+    for(index v : order) {
+      if(cover[v] < spacing) continue;
+      centres.push_back(v);
+      marcher.run(v, r);
+      const std::vector<double>& d = marcher.distance();
+      for(index u : marcher.acceptance_order()) {
+        if(d[u] > spacing) break;
+        cover[u] = (std::min)(cover[u], d[u]);
+      }
+      out.emplace_back();
+      measure_disk(marcher, disk, v, radius, &out.back());
+      weights.emplace_back();
+      add_weights(marcher, reach, weights.back());
+    }
   }
 
   // Every vertex's invariants at one radius from the centres' (`at_centre`,
@@ -600,7 +666,7 @@ private:
   std::vector<double> input_radii_;
   double sampling_ = default_sampling();
   double edge_ = 0.; // mean edge length (arrays' unit)
-  std::vector<std::size_t> centres_, ball_centres_; // per radius
+  std::vector<std::size_t> centres_; // per radius
   std::vector<std::size_t> rank_; // radii_[k] == sorted_[rank_[k]]
   internal::Fs_embedding embedding_;
   std::vector<std::vector<Integral_invariant_sample> > samples_;

@@ -197,7 +197,8 @@ public:
                      const std::vector<std::vector<Integral_invariant_sample> >& samples,
                      const std::vector<double>& relative_radii, const Fs_embedding& e,
                      const Feature_classification_options& o)
-    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit), samples_(samples)
+    : a_(a), t_(t), o_(o), rank_(a, t), e_(e), unit_(e.unit), samples_(samples),
+      h_(a, t, e.normal, relative_radii[relative_radii.size() / 2] * e.unit, e.unit)
   {
     for(double r : relative_radii) radii_.push_back(r * e.unit);
     const double unit = e.unit;
@@ -206,15 +207,10 @@ public:
     const index n = t.number_of_vertices;
     ratio_.assign(n, 1.);
     round_.assign(n, 0);
-    h_.assign(n, 0.);
     for(const auto& per_radius : samples)
       for(index v = 0; v < n; ++v) ratio_[v] = (std::min)(ratio_[v], per_radius[v].distance_ratio);
     const auto& largest = samples.back();
-    const auto& middle = samples[samples.size() / 2];
-    for(index v = 0; v < n; ++v) {
-      round_[v] = largest[v].compactness * 4. * pi > o.round_compactness;
-      h_[v] = middle[v].mean_curvature;
-    }
+    for(index v = 0; v < n; ++v) round_[v] = largest[v].compactness * 4. * pi > o.round_compactness;
     min_area_ = o.min_region_area * unit * unit;
     const index nc = face_components(t, Face_set(t.number_of_faces(), 1), 1, component_);
     component_area_.assign(nc, 0.);
@@ -626,7 +622,8 @@ private:
   double min_area_ = 0.;
   const std::vector<std::vector<Integral_invariant_sample> >& samples_;
   std::vector<double> radii_;         ///< of the samples, in the arrays' unit
-  std::vector<double> ratio_, h_;
+  std::vector<double> ratio_;
+  Ball_mean_curvature h_; ///< H at the middle radius, read on the feature faces only
   std::vector<index> component_;      ///< connected component of every face
   std::vector<double> component_area_;
   std::vector<char> round_;

@@ -110,25 +110,38 @@ public:
   void run(const SourceRange& sources, double radius)
   {
     reset();
-    for(index s : sources)
-      if(d_[s] != 0.) touch(s, 0.);
+    // Raw pointers in locals: a store through `signed char` may alias
+    // anything, so the vectors' data pointers would be reloaded after each.
+    double* const d = d_.data();
+    signed char* const state = state_.data();
+    const Fs_fans::Corner* const corner = fans_.corner.data();
+    const index* const begin = fans_.begin.data();
+    // A value above the radius is never accepted: it is all a caller reads,
+    // and it gets no heap entry.
+    auto relax = [&](index v, double value) {
+      if(state[v] == 2 || !(value < d[v])) return;
+      if(state[v] == 0) touched_.push_back(v), state[v] = 1;
+      d[v] = value;
+      if(value > radius) return;
+      heap_.emplace_back(value, v);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    };
+    for(index s : sources) relax(s, 0.);
     while(!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
       const Entry top = heap_.back();
       heap_.pop_back();
       const index u = top.second;
-      if(state_[u] == 2 || top.first > d_[u]) continue; // stale
-      if(top.first > radius) break;
-      state_[u] = 2;
-      const double du = d_[u];
-      const Fs_fans::Corner* c = fans_.corner.data() + fans_.begin[u];
-      const Fs_fans::Corner* end = fans_.corner.data() + fans_.begin[u + 1];
+      if(state[u] == 2 || top.first > d[u]) continue; // stale
+      state[u] = 2;
+      accepted_.push_back(u);
+      const double du = d[u];
       // An accepted neighbour keeps its value: test that before the
       // unfolding (half of the updates inside a disk, most of the march's cost).
-      for(; c != end; ++c) {
-        const bool p_done = state_[c->p] == 2, q_done = state_[c->q] == 2;
-        if(!p_done) relax(c->p, q_done ? unfolded_update(du, d_[c->q], c->pq, c->up, c->uq) : du + c->up);
-        if(!q_done) relax(c->q, p_done ? unfolded_update(du, d_[c->p], c->pq, c->uq, c->up) : du + c->uq);
+      for(const Fs_fans::Corner *c = corner + begin[u], *end = corner + begin[u + 1]; c != end; ++c) {
+        const bool p_done = state[c->p] == 2, q_done = state[c->q] == 2;
+        if(!p_done) relax(c->p, q_done ? unfolded_update(du, d[c->q], c->pq, c->up, c->uq) : du + c->up);
+        if(!q_done) relax(c->q, p_done ? unfolded_update(du, d[c->p], c->pq, c->uq, c->up) : du + c->uq);
       }
     }
     heap_.clear();
@@ -145,31 +158,26 @@ public:
   {
     for(index v : touched_) d_[v] = infinity(), state_[v] = 0;
     touched_.clear();
+    accepted_.clear();
   }
 
   const std::vector<double>& distance() const { return d_; }
   const std::vector<index>& touched() const { return touched_; }
+  /// The accepted vertices in the order of acceptance.  Their values need
+  /// not increase along it: an update across an obtuse triangle can give a
+  /// vertex less than the one it came from (fast marching's known
+  /// non-causality), so a run to a larger radius can put vertices below a
+  /// smaller one that a run to the smaller radius would not.
+  const std::vector<index>& acceptance_order() const { return accepted_; }
   bool accepted(index v) const { return state_[v] == 2; }
 
 private:
   typedef std::pair<double, index> Entry;
 
-  void touch(index v, double value)
-  {
-    if(state_[v] == 0) touched_.push_back(v), state_[v] = 1;
-    d_[v] = value;
-    heap_.emplace_back(value, v);
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
-  }
-  void relax(index v, double value)
-  {
-    if(state_[v] != 2 && value < d_[v]) touch(v, value);
-  }
-
   const Fs_fans& fans_;
   std::vector<double> d_;
   std::vector<signed char> state_;
-  std::vector<index> touched_;
+  std::vector<index> touched_, accepted_;
   std::vector<Entry> heap_; // a binary heap kept by std::push_heap / pop_heap: cleared without freeing
 };
 
