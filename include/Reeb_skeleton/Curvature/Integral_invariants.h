@@ -302,6 +302,29 @@ private:
   mutable std::vector<char> done_;
 };
 
+/// The vertices in breadth-first order over the faces, component after
+/// component: consecutive centres in it are neighbours, so their disks share
+/// most faces and vertices and find them in cache (in the input's order a
+/// disk's faces are as scattered as the mesh file left them).
+inline std::vector<Mesh_arrays::index> breadth_first_order(const Triangle_arrays& t)
+{
+  typedef Mesh_arrays::index index;
+  std::vector<index> order;
+  order.reserve(std::size_t(t.number_of_vertices));
+  std::vector<char> seen(std::size_t(t.number_of_vertices), 0);
+  for(index s = 0; s < t.number_of_vertices; ++s) {
+    if(seen[s]) continue;
+    seen[s] = 1, order.push_back(s);
+    for(std::size_t head = order.size() - 1; head < order.size(); ++head) {
+      const index u = order[head];
+      for(index j = t.face_begin[u]; j < t.face_begin[u + 1]; ++j)
+        for(index w : t.after(t.faces_around[j], u))
+          if(!seen[w]) seen[w] = 1, order.push_back(w);
+    }
+  }
+  return order;
+}
+
 inline void check_invariant_radii(const std::vector<double>& radii)
 {
   if(radii.empty()) throw Bad_input(Input_problem::invalid_parameter, "invariant_radii is empty");
@@ -497,10 +520,11 @@ private:
     }
     std::vector<Integral_invariant_sample> out;
     if(!exact.empty()) {
-      measure_centres(fans, whole, nullptr, n, exact, threads, out, nullptr, 0.);
+      const std::vector<index> all = internal::breadth_first_order(this->triangles());
+      measure_centres(fans, whole, all, exact, threads, out, nullptr, 0.);
       for(std::size_t k = 0; k < radii_.size(); ++k)
         if(exact_of[rank_[k]] < exact.size())
-          for(index v = 0; v < n; ++v) samples_[k][v] = out[std::size_t(v) * exact.size() + exact_of[rank_[k]]];
+          for(index i = 0; i < n; ++i) samples_[k][all[i]] = out[std::size_t(i) * exact.size() + exact_of[rank_[k]]];
     }
     if(sampled.empty()) return;
     // Sampled radii: centres in an order fixed by the geometry, spaced in
@@ -517,8 +541,8 @@ private:
         sample_and_measure(fans, whole, order, spacing, sorted_[j], centres, out, weights, reach_factor() * spacing);
       } else {
         centres = internal::poisson_sample(marcher, order, spacing);
-        measure_centres(fans, whole, &centres, index(centres.size()), std::vector<double>(1, sorted_[j]), threads, out,
-                        &weights, reach_factor() * spacing);
+        measure_centres(fans, whole, centres, std::vector<double>(1, sorted_[j]), threads, out, &weights,
+                        reach_factor() * spacing);
       }
       spread(weights, out, spread_out);
       for(std::size_t k = 0; k < radii_.size(); ++k)
@@ -550,20 +574,21 @@ private:
       }
   }
 
-  // The disks of the radii `r` (increasing) about `count` centres (centre i
-  // is `(*centres)[i]`, or vertex i without a list): out[i * r.size() + j].
-  // With `weights`, (*weights)[i] gets the weights of centre i (`add_weights`).  `whole`: `Disk_measure::whole_faces`,
-  // shared by the threads.  Blocks of consecutive centres
-  // (close on the mesh: warm caches), interleaved over the threads; each
-  // slot is written once.
+  // The disks of the radii `r` (increasing) about the centres:
+  // out[i * r.size() + j] for centre i.  With `weights`, (*weights)[i] gets
+  // the weights of centre i (`add_weights`).  `whole`:
+  // `Disk_measure::whole_faces`, shared by the threads.  Blocks of
+  // consecutive centres (close on the mesh in `breadth_first_order` and in
+  // the greedy sample: warm caches), interleaved over the threads; each slot
+  // is written once.
   void measure_centres(const internal::Fs_fans& fans, const std::vector<internal::Disk_measure::Whole_face>& whole,
-                       const std::vector<index>* centres, index count,
-                       const std::vector<double>& r, int threads, std::vector<Integral_invariant_sample>& out,
+                       const std::vector<index>& centres, const std::vector<double>& r, int threads, std::vector<Integral_invariant_sample>& out,
                        std::vector<std::vector<std::pair<index, double> > >* weights, double reach) const
   {
     const Mesh_arrays& a = this->arrays();
     const internal::Triangle_arrays& t = this->triangles();
     const std::size_t nr = r.size();
+    const index count = index(centres.size());
     out.assign(std::size_t(count) * nr, Integral_invariant_sample());
     if(weights) weights->assign(std::size_t(count), {});
     const index block = 256;
@@ -572,7 +597,7 @@ private:
       internal::Disk_measure disk(a, t, whole);
       for(index b = index(first_block) * block; b < count; b += index(stride) * block)
         for(index i = b; i < (std::min)(count, b + block); ++i) {
-          const index v = centres ? (*centres)[std::size_t(i)] : i;
+          const index v = centres[std::size_t(i)];
           marcher.run(v, r.back());
           measure_disk(marcher, disk, v, r, out.data() + std::size_t(i) * nr);
           if(weights) add_weights(marcher, reach, (*weights)[std::size_t(i)]);
