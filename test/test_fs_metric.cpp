@@ -30,6 +30,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <queue>
 #include <vector>
 
 // Its own namespace: the test files share translation units (test/CMakeLists.txt).
@@ -60,6 +61,40 @@ double ellipse_perimeter(double a, double b)
 }
 
 } // namespace
+
+// The marcher's queue is a sorted array while small and a binary heap past
+// `small_front` entries: either way it must pop least (value, vertex) first,
+// as a reference priority queue does, across the switch.
+TEST_CASE("the front queue pops in the order of a priority queue, small and large", "[fs_metric]")
+{
+  typedef RS::internal::Front_queue::Entry Entry;
+  T::Seeded_random rnd(7u);
+  for(std::size_t peak : {std::size_t(10), RS::internal::Front_queue::small_front + 40, std::size_t(1000)}) {
+    RS::internal::Front_queue q;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > reference;
+    std::size_t pops = 0, mismatches = 0;
+    double floor = 0.;
+    for(int step = 0; step < 4000; ++step) {
+      // A front: new values above the last popped one, many pushes while it grows to `peak`.
+      const bool grow = reference.size() < peak && (reference.empty() || rnd.uniform() < 0.6);
+      if(grow) {
+        const Entry e(floor + rnd.uniform(), RS::Mesh_arrays::index(rnd.uniform() * 50.)); // repeated vertices
+        q.push(e), reference.push(e);
+      } else {
+        const Entry a = q.pop(), b = reference.top();
+        reference.pop();
+        mismatches += a != b;
+        floor = b.first, ++pops;
+      }
+      CHECK(q.empty() == reference.empty());
+    }
+    INFO("peak " << peak << ": " << pops << " pops");
+    CHECK(pops > 1000u);
+    CHECK(mismatches == 0u);
+    q.clear();
+    CHECK(q.empty());
+  }
+}
 
 TEST_CASE("fs fast marching: w = 0 is a geodesic distance, closer than edge Dijkstra", "[fs_metric]")
 {

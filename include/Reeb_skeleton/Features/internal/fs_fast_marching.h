@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -93,6 +94,54 @@ struct Fs_fans
   }
 };
 
+/// The trial values of a front, popped least first by (value, vertex).
+/// While it holds few entries (the front of a small disk) it is an array
+/// kept sorted: a new value is about the largest (the front grows outwards),
+/// so a push moves a few entries and a pop is a step, where a binary heap
+/// pays a mispredicted branch at each of its levels.  Past `small_front`
+/// live entries (a march over a whole mesh) it turns into a binary heap
+/// for the rest of the run.  The order is total, so both pop the same
+/// sequence and the marcher's values do not depend on the switch.
+class Front_queue
+{
+public:
+  typedef std::pair<double, Mesh_arrays::index> Entry;
+  static constexpr std::size_t small_front = 64;
+
+  bool empty() const { return head_ == q_.size(); }
+  void clear() { q_.clear(), head_ = 0, heap_ = false; }
+
+  void push(const Entry& e)
+  {
+    if(!heap_ && q_.size() - head_ >= small_front) {
+      q_.erase(q_.begin(), q_.begin() + std::ptrdiff_t(head_)); // sorted, so already a heap
+      head_ = 0, heap_ = true;
+    }
+    q_.push_back(e);
+    if(heap_) {
+      std::push_heap(q_.begin(), q_.end(), std::greater<Entry>());
+      return;
+    }
+    std::size_t i = q_.size() - 1;
+    for(; i > head_ && e < q_[i - 1]; --i) q_[i] = q_[i - 1];
+    q_[i] = e;
+  }
+
+  Entry pop()
+  {
+    if(!heap_) return q_[head_++];
+    std::pop_heap(q_.begin(), q_.end(), std::greater<Entry>());
+    const Entry e = q_.back();
+    q_.pop_back();
+    return e;
+  }
+
+private:
+  std::vector<Entry> q_; // sorted from head_ on, or a heap from 0
+  std::size_t head_ = 0;
+  bool heap_ = false;
+};
+
 /// Reusable fast-marching front on the real triangles of a mesh.  `run`
 /// grows from sources up to a radius; the vertices it touched keep their
 /// values (accepted: <= radius; trial: > radius, an upper bound from
@@ -123,14 +172,11 @@ public:
       if(state[v] == 0) touched_.push_back(v), state[v] = 1;
       d[v] = value;
       if(value > radius) return;
-      heap_.emplace_back(value, v);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      front_.push(Entry(value, v));
     };
     for(index s : sources) relax(s, 0.);
-    while(!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
-      const Entry top = heap_.back();
-      heap_.pop_back();
+    while(!front_.empty()) {
+      const Entry top = front_.pop();
       const index u = top.second;
       if(state[u] == 2 || top.first > d[u]) continue; // stale
       state[u] = 2;
@@ -144,7 +190,7 @@ public:
         if(!q_done) relax(c->q, p_done ? unfolded_update(du, d[c->p], c->pq, c->uq, c->up) : du + c->uq);
       }
     }
-    heap_.clear();
+    front_.clear();
   }
 
   void run(index source, double radius)
@@ -172,13 +218,13 @@ public:
   bool accepted(index v) const { return state_[v] == 2; }
 
 private:
-  typedef std::pair<double, index> Entry;
+  typedef Front_queue::Entry Entry;
 
   const Fs_fans& fans_;
   std::vector<double> d_;
   std::vector<signed char> state_;
   std::vector<index> touched_, accepted_;
-  std::vector<Entry> heap_; // a binary heap kept by std::push_heap / pop_heap: cleared without freeing
+  Front_queue front_; // cleared without freeing
 };
 
 /// A sample of the vertices at spacing `spacing` in the metric of `marcher`
