@@ -4,7 +4,8 @@
 // Feature classification (paper 003) per mesh: region counts by kind, the
 // sharp-edge scores on CAD models, time per stage, and two CGAL peers in the
 // same run: `Monge_via_jet_fitting` (2-ring, degree 2, every vertex) against
-// the integral invariants at three radii (goal: within 1x), and
+// the integral invariants at three radii (goal: within 1x; the best of three
+// interleaved runs of each), and
 // `isotropic_remeshing` at the same vertex count and iteration count against
 // the fs isotropic remeshing (goal: within 3x).  One JSON object per line.
 //
@@ -34,6 +35,8 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -98,11 +101,20 @@ int main(int argc, char** argv)
       continue;
     }
     const bool cad = file.find("/cad/") != std::string::npos;
-    // Stage 1: the invariants alone (three radii), against jet fitting.
+    // Stage 1: the invariants alone (three radii), against jet fitting: the
+    // best of three runs of each, interleaved.  One run of either swings by
+    // 20 - 40 % with the load of a shared machine, and a swing of one peer
+    // alone moved the ratio by as much; the minimum of each is the stable figure.
+    std::unique_ptr<const RS::Integral_invariants<Mesh> > kept;
+    double t_invariants = std::numeric_limits<double>::infinity(), t_jet = t_invariants;
     auto start = std::chrono::steady_clock::now();
-    const RS::Integral_invariants<Mesh> invariants(m);
-    const double t_invariants = seconds_since(start);
-    const double t_jet = jet_fitting_seconds(m);
+    for(int run = 0; run < 3; ++run) {
+      start = std::chrono::steady_clock::now();
+      kept = std::make_unique<const RS::Integral_invariants<Mesh> >(m);
+      t_invariants = (std::min)(t_invariants, seconds_since(start));
+      t_jet = (std::min)(t_jet, jet_fitting_seconds(m));
+    }
+    const RS::Integral_invariants<Mesh>& invariants = *kept;
     // Stage 2: the whole classification (its own invariants included).
     start = std::chrono::steady_clock::now();
     const auto c = RS::classify_features(m);
