@@ -619,12 +619,9 @@ private:
 
   // One thread: the greedy sample of `internal::poisson_sample` at `spacing`
   // and the disks of radius `r` about its centres (out[i], weights[i] as in
-  // `measure_centres`), one march per centre instead of two.  The march to
-  // r that measures a centre's disk also gives its cover: the vertices it
-  // accepts before its front first passes `spacing` are those, with the same
-  // values, of `poisson_sample`'s run to `spacing` (later ones may still fall
-  // below `spacing`: `Fs_marcher::acceptance_order`), so the centres and the output
-  // are those of the threaded path.
+  // `measure_centres`), one march per centre instead of two: the sample's
+  // run to r about a centre also measures its disk.  The centres and the
+  // output are those of the threaded path.
   void sample_and_measure(const internal::Fs_fans& fans, const std::vector<internal::Disk_measure::Whole_face>& whole,
                           const std::vector<index>& order, double spacing, double r, std::vector<index>& centres,
                           std::vector<Integral_invariant_sample>& out,
@@ -633,23 +630,15 @@ private:
     internal::Fs_marcher marcher(fans);
     internal::Disk_measure disk(this->arrays(), this->triangles(), whole);
     const std::vector<double> radius(1, r);
-    std::vector<double> cover(order.size(), internal::infinity());
-    centres.clear(), out.clear(), weights.clear();
-    for(index v : order) {
-      if(cover[v] < spacing) continue;
-      centres.push_back(v);
-      marcher.run(v, r);
-      const std::vector<double>& d = marcher.distance();
-      for(index u : marcher.acceptance_order()) {
-        if(d[u] > spacing) break;
-        cover[u] = (std::min)(cover[u], d[u]);
-      }
+    out.clear(), weights.clear();
+    centres = internal::poisson_sample(marcher, order, spacing, r, [&](index v) {
       out.emplace_back();
       measure_disk(marcher, disk, v, radius, &out.back());
       weights.emplace_back();
       add_weights(marcher, reach, weights.back());
-    }
+    });
   }
+
 
   // Every vertex's invariants at one radius from the centres' (`at_centre`,
   // by centre, and their `weights`): the weighted means of A, L, f_com,

@@ -166,7 +166,7 @@ public:
     const Fs_fans::Corner* const corner = fans_.corner.data();
     const index* const begin = fans_.begin.data();
     // A value above the radius is never accepted: it is all a caller reads,
-    // and it gets no heap entry.
+    // and it gets no queue entry.
     auto relax = [&](index v, double value) {
       if(state[v] == 2 || !(value < d[v])) return;
       if(state[v] == 0) touched_.push_back(v), state[v] = 1;
@@ -227,19 +227,22 @@ private:
   Front_queue front_; // cleared without freeing
 };
 
-/// A sample of the vertices at spacing `spacing` in the metric of `marcher`
-/// (the centres of the integral invariants at a radius large against the
-/// edges, `invariant_sampling`).  Greedy Poisson-disk sampling in `order` (a
+/// A sample of the vertices at spacing `spacing` in the fs metric (the
+/// centres of the integral invariants at a radius large against the edges,
+/// `invariant_sampling`).  Greedy Poisson-disk sampling in `order` (a
 /// numbering fixed by the geometry, so that re-ordering the input picks the
 /// same centres): a vertex not closer than `spacing` to a centre chosen so
 /// far becomes one, so every vertex lies within `spacing` of a centre and
-/// centres are at least `spacing` apart.  Costs one run of radius `spacing`
-/// per centre.  `Marcher`: `run(v, radius)`, `distance()`, `touched()`
-/// (values of touched vertices beyond the radius are upper bounds), as
-/// `Fs_marcher`.
-template <class Marcher>
-std::vector<Mesh_arrays::index> poisson_sample(Marcher& marcher, const std::vector<Mesh_arrays::index>& order,
-                                               double spacing)
+/// centres are at least `spacing` apart.  Costs one run per centre, to
+/// `radius` (at least `spacing`), after which `on_centre(v)` may read the
+/// marcher: a caller that needs a larger run about each centre gets it
+/// from the same march.  The cover is read from the vertices accepted
+/// before the front first passes `spacing`: exactly those, with the same
+/// values, of a run to `spacing` (later ones may still fall below it,
+/// `Fs_marcher::acceptance_order`), so the centres do not depend on `radius`.
+template <class OnCentre>
+std::vector<Mesh_arrays::index> poisson_sample(Fs_marcher& marcher, const std::vector<Mesh_arrays::index>& order,
+                                               double spacing, double radius, OnCentre on_centre)
 {
   typedef Mesh_arrays::index index;
   std::vector<double> cover(order.size(), infinity());
@@ -247,11 +250,21 @@ std::vector<Mesh_arrays::index> poisson_sample(Marcher& marcher, const std::vect
   for(index v : order) {
     if(cover[v] < spacing) continue;
     centre.push_back(v);
-    marcher.run(v, spacing);
+    marcher.run(v, (std::max)(radius, spacing));
     const std::vector<double>& d = marcher.distance();
-    for(index u : marcher.touched()) cover[u] = (std::min)(cover[u], d[u]);
+    for(index u : marcher.acceptance_order()) {
+      if(d[u] > spacing) break;
+      cover[u] = (std::min)(cover[u], d[u]);
+    }
+    on_centre(v);
   }
   return centre;
+}
+
+inline std::vector<Mesh_arrays::index> poisson_sample(Fs_marcher& marcher, const std::vector<Mesh_arrays::index>& order,
+                                                      double spacing)
+{
+  return poisson_sample(marcher, order, spacing, spacing, [](Mesh_arrays::index) {});
 }
 
 } // namespace internal
