@@ -9,7 +9,10 @@
 // - a bare Spectra shift-invert solve whose operator factors S - sigma M
 //   with Eigen's SimplicialLDLT from scratch ("bare_ldlt");
 // - Spectra's default operator, SymShiftInvert, which factors with SparseLU
-//   ("sparselu").
+//   ("sparselu");
+// - our solver as the package runs it ("ours": shifted inside the wanted
+//   spectrum, at 0.3 of Weyl's estimate of lambda_k, checked by inertia)
+//   and about the bare solves' negative shift ("ours_negative_shift").
 //
 //   kinematic_benchmark [SHARED_DATA_DIR] [--quick]
 //
@@ -23,8 +26,9 @@
 // 26 regions, 181 s (3.85 s per frame); cat 7,207, 10, 20, 34 s.
 //
 // Prints JSON lines:
-//   {"bench":"kinematic_solve","model":...,"solver":"ours|bare_ldlt|sparselu","seconds":...,"restarts":...}
-//   {"bench":"kinematic_frame","model":...,"frame":...,"eigenpairs":...,"analyses_so_far":...}
+//   {"bench":"kinematic_solve","model":...,"solver":"ours|ours_negative_shift|bare_ldlt|sparselu","seconds":...,"restarts":...}
+//   {"bench":"kinematic_frame","model":...,"frame":...,"eigenpairs":...,"warm":...,"analyses_so_far":...,
+//    "interior_failures_so_far":...}
 //   {"bench":"kinematic","model":...,"vertices":...,"frames":...,"regions":...,"time_per_frame":...,
 //    "whole_sequence":...,"whole_sequence_wall":..., "pipeline_over_bare_ldlt":..., "ours_over_sparselu":...,
 //    "later_over_first_eigenpairs":..., "warm_frames":..., "paper_time_per_frame":...}
@@ -144,8 +148,9 @@ void eigen_per_frame(const std::string& model, const std::vector<Mesh>& frames, 
     const bool was_warm = spectrum.number_of_warm_solves() + spectrum.number_of_reused_solves() > warm_before;
     warm += was_warm ? 1 : 0;
     std::printf("{\"bench\":\"kinematic_frame\",\"model\":\"%s\",\"frame\":%zu,\"eigenpairs\":%.4f,"
-                "\"warm\":%s,\"analyses_so_far\":%zu}\n",
-                model.c_str(), f, eigen, was_warm ? "true" : "false", spectrum.number_of_analyses());
+                "\"warm\":%s,\"analyses_so_far\":%zu,\"interior_failures_so_far\":%zu}\n",
+                model.c_str(), f, eigen, was_warm ? "true" : "false", spectrum.number_of_analyses(),
+                spectrum.number_of_interior_failures());
     if(f == 0) first = eigen;
     else later += eigen / double(frames.size() - 1);
   }
@@ -155,7 +160,7 @@ struct Row
 {
   std::string model;
   std::size_t vertices = 0, frames = 0, regions = 0, warm = 0;
-  double per_frame = 0., whole = 0., whole_wall = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., first = 0.,
+  double per_frame = 0., whole = 0., whole_wall = 0., pipeline = 0., bare = 0., sparselu = 0., ours = 0., ours_negative = 0., first = 0.,
          later = 0.;
   double paper = 0.;
 };
@@ -249,7 +254,7 @@ int main(int argc, char** argv)
     M.reserve(Eigen::VectorXi::Constant(L.mass.size(), 1));
     for(Eigen::Index i = 0; i < L.mass.size(); ++i) M.insert(i, i) = L.mass[i];
     M.makeCompressed();
-    row.bare = row.sparselu = row.ours = 1e300;
+    row.bare = row.sparselu = row.ours = row.ours_negative = 1e300;
     for(int rep = 0; rep < 2; ++rep) {
       {
         Bare_ldlt_op op{&L.stiffness, &M, {}};
@@ -266,20 +271,30 @@ int main(int argc, char** argv)
         if(rep == 1) solve_line(q.model, "sparselu", row.sparselu, r.second);
       }
       {
+        // As the package solves: shifted inside the spectrum, at a fraction
+        // of Weyl's estimate of lambda_k (Laplace_beltrami_spectrum).
+        const double t = cpu_seconds();
+        RS::Shift_invert_eigensolver solver;
+        const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k, 4. * CGAL_PI * double(k) / L.area);
+        row.ours = (std::min)(row.ours, cpu_seconds() - t);
+        if(rep == 1) solve_line(q.model, "ours", row.ours, e.restarts);
+      }
+      {
+        // The same solver about the negative shift sigma (the bare solves' shift).
         const double t = cpu_seconds();
         RS::Shift_invert_eigensolver solver;
         const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k);
-        row.ours = (std::min)(row.ours, cpu_seconds() - t);
-        if(rep == 1) solve_line(q.model, "ours", row.ours, e.restarts);
+        row.ours_negative = (std::min)(row.ours_negative, cpu_seconds() - t);
+        if(rep == 1) solve_line(q.model, "ours_negative_shift", row.ours_negative, e.restarts);
       }
     }
     std::printf("{\"bench\":\"kinematic\",\"model\":\"%s\",\"vertices\":%zu,\"frames\":%zu,\"regions\":%zu,"
                 "\"time_per_frame\":%.3f,\"whole_sequence\":%.3f,\"whole_sequence_wall\":%.3f,\"pipeline_one_frame\":%.3f,\"bare_ldlt\":%.3f,"
-                "\"sparselu\":%.3f,\"ours\":%.3f,\"pipeline_over_bare_ldlt\":%.3f,\"ours_over_sparselu\":%.3f,"
+                "\"sparselu\":%.3f,\"ours\":%.3f,\"ours_negative_shift\":%.3f,\"pipeline_over_bare_ldlt\":%.3f,\"ours_over_sparselu\":%.3f,"
                 "\"first_frame_eigenpairs\":%.3f,\"later_frames_eigenpairs\":%.3f,\"later_over_first_eigenpairs\":%.3f,"
                 "\"warm_frames\":%zu,\"paper_time_per_frame\":%.2f}\n",
                 row.model.c_str(), row.vertices, row.frames, row.regions, row.per_frame, row.whole, row.whole_wall, row.pipeline,
-                row.bare, row.sparselu, row.ours, row.pipeline / row.bare, row.ours / row.sparselu, row.first, row.later,
+                row.bare, row.sparselu, row.ours, row.ours_negative, row.pipeline / row.bare, row.ours / row.sparselu, row.first, row.later,
                 row.later / row.first, row.warm, row.paper);
     std::fflush(stdout);
     rows.push_back(row);

@@ -236,13 +236,18 @@ void print_tables(const std::vector<Row>& all_rows, const std::string& rules)
     const auto it = clean.find(r.family + "/" + std::to_string(r.seed));
     return it == clean.end() ? nullptr : it->second;
   };
-  std::map<std::string, Tally> by_group, by_family;
-  Tally all;
+  std::map<std::string, Tally> by_group, by_variant, by_family;
+  // Issue 10 states its goals on clean, noisy at sigma = 0.2 % and re-meshed
+  // copies; the 0.1 % and 0.5 % noise variants are the benchmark's own, one
+  // step gentler and harsher.
+  Tally all, issue_set;
   for(const Row& r : rows) {
     const Row* c = r.variant == "clean" ? nullptr : clean_of(r);
     by_group[group_of(r.variant)].add(r, c);
+    by_variant[r.variant].add(r, c);
     by_family[r.family].add(r, c);
     all.add(r, c);
+    if(r.variant != "noise0.1" && r.variant != "noise0.5") issue_set.add(r, c);
   }
   const char* header =
     "| %s | meshes | points = max(tips, 2) | within one | tips found | points on tips | unrefined nodes / clean "
@@ -262,8 +267,14 @@ void print_tables(const std::vector<Row>& all_rows, const std::string& rules)
               rules.c_str(),
               rules == "literal" ? "the papers' literal rules" : "the package's defaults");
   std::printf(header, "variant");
-  for(const char* g : {"clean", "rigid", "noisy", "re-meshed"})
-    if(by_group.count(g)) line(g, by_group[g]);
+  for(const char* g : {"clean", "rigid", "noisy", "re-meshed"}) {
+    if(!by_group.count(g)) continue;
+    line(g, by_group[g]);
+    if(std::string(g) == "noisy")
+      for(const char* v : {"noise0.1", "noise0.2", "noise0.5"})
+        if(by_variant.count(v)) line(std::string("noisy, sigma = ") + (v + 5) + " %", by_variant[v]);
+  }
+  line("clean, rigid, noise 0.2 %, re-meshed (issue 10's set)", issue_set);
   line("all", all);
   if(by_group.count("rigid"))
     std::printf("\nrigid motion + scale: %zu of %zu shapes give the same counts as the clean mesh\n",

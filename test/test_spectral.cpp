@@ -292,6 +292,48 @@ TEST_CASE("Shift-invert eigensolver: agrees with the dense solver, reuses its an
   CHECK(a.number_of_analyses() == 2);
 }
 
+TEST_CASE("Shift-invert eigensolver: an interior shift gives the k smallest pairs, or is refused", "[spectral]")
+{
+  // 2562 vertices; k = 49 takes the l <= 6 eigenspaces whole (l(l+1) / R^2).
+  const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(16, 0.3, 7));
+  Spectrum_of s(m);
+  const RS::Cotangent_laplacian L = RS::cotangent_laplacians(s.arrays, s.component, s.nc)[0];
+  const std::size_t k = 49;
+  const double sigma = -0.01 / L.area;
+  RS::Eigensolver_options options;
+  options.dense_limit = 0;
+  RS::Shift_invert_eigensolver reference_solver(options), solver(options);
+  const RS::Eigenpairs reference = reference_solver.solve(L.stiffness, L.mass, sigma, k);
+  const double weyl = 4. * CGAL_PI * double(k) / L.area;
+  REQUIRE(reference.values[Eigen::Index(k) - 1] == Approx(weyl).epsilon(0.25)); // what the spectrum passes
+
+  const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k, weyl);
+  CHECK(solver.number_of_interior_failures() == 0);
+  REQUIRE(e.values.size() == Eigen::Index(k));
+  CHECK(e.solves < reference.solves); // the point of it
+  const double top = reference.values[Eigen::Index(k) - 1];
+  for(Eigen::Index i = 0; i < Eigen::Index(k); ++i) {
+    CHECK(std::abs(e.values[i] - reference.values[i]) <= 1e-9 * top);
+    const Eigen::VectorXd Mphi = L.mass.cwiseProduct(e.vectors.col(i));
+    CHECK((L.stiffness * e.vectors.col(i) - e.values[i] * Mphi).norm() <= 1e-6 * top * Mphi.norm());
+  }
+  const Eigen::MatrixXd gram = e.vectors.transpose() * L.mass.asDiagonal() * e.vectors;
+  CHECK((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).cwiseAbs().maxCoeff() <= 1e-8);
+  // The same eigenspaces: the projection of every vector on the reference's
+  // span keeps its M-norm.
+  const Eigen::MatrixXd coefficients = reference.vectors.transpose() * L.mass.asDiagonal() * e.vectors;
+  for(Eigen::Index i = 0; i < Eigen::Index(k); ++i) CHECK(coefficients.col(i).norm() == Approx(1.).epsilon(1e-8));
+
+  // An estimate three times too large puts the shift above lambda_{k+1} / 2:
+  // the k nearest pairs are not the k smallest, the inertia count refuses
+  // them and the solve about sigma answers.
+  RS::Shift_invert_eigensolver misled(options);
+  const RS::Eigenpairs f = misled.solve(L.stiffness, L.mass, sigma, k, 3. * weyl);
+  CHECK(misled.number_of_interior_failures() == 1);
+  REQUIRE(f.values.size() == Eigen::Index(k));
+  CHECK(f.values == reference.values);
+}
+
 TEST_CASE("Shift-invert eigensolver: a converged warm start gives the cold answer; another is refused", "[spectral]")
 {
   const Surface_mesh m = RT::soup_to_mesh<Surface_mesh>(jittered_sphere(8, 0.3, 5)); // 642 vertices

@@ -32,7 +32,10 @@ struct Spectrum_options
   /// -spectral_shift / area of the component (named parameter
   /// `spectral_shift`).  Must be > 0; small compared with lambda_2 * area
   /// (8 pi on a sphere, about 10-20 on an animal), so that the wanted
-  /// eigenvalues stay well separated after the transform.
+  /// eigenvalues stay well separated after the transform.  Each solve first
+  /// tries a shift inside the wanted spectrum, at `solver.interior_shift`
+  /// times Weyl's estimate 4 pi k / area of lambda_k, and falls back to this
+  /// one when the inertia count refuses it (`Shift_invert_eigensolver`).
   double spectral_shift = 0.01;
   /// Triangulation the cotangent weights are computed on (named parameter
   /// `laplacian_triangulation`).
@@ -124,6 +127,7 @@ public:
     flips_ = L.empty() ? 0 : L.front().flips;
     const bool warm = options_.warm_start && updates_ > 0;
     last_stiffness_.resize(L.size());
+    const std::vector<double> boundary = boundary_lengths(a);
     for(std::size_t c = 0; c < L.size(); ++c) {
       Component_spectrum& s = components_[c]; // the previous update's, if any
       const bool same = warm && same_matrices(L[c], s, last_stiffness_[c]);
@@ -138,7 +142,8 @@ public:
         ++warm_;
       } else {
         const double sigma = -options_.spectral_shift / s.area;
-        s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs);
+        s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs,
+                                         weyl_estimate(s, boundary[c]));
         ++cold_;
       }
       if(options_.warm_start) last_stiffness_[c] = std::move(L[c].stiffness);
@@ -163,6 +168,14 @@ public:
   std::size_t number_of_cold_solves() const { return cold_; }
   std::size_t number_of_warm_solves() const { return warm_; }
   std::size_t number_of_reused_solves() const { return reused_; }
+  /// Cold solves whose interior shift was refused (redone about the
+  /// negative shift), over all components and updates.
+  std::size_t number_of_interior_failures() const
+  {
+    std::size_t n = 0;
+    for(const Shift_invert_eigensolver& s : solvers_) n += s.number_of_interior_failures();
+    return n;
+  }
   /// Symbolic analyses over all components and updates (one per component
   /// if the pattern never grew).
   std::size_t number_of_analyses() const
@@ -173,6 +186,36 @@ public:
   }
 
 private:
+  // Weyl's law with its boundary term, N(lambda) ~ (area lambda + boundary
+  // sqrt(lambda)) / (4 pi) for Neumann conditions, solved for N = k: where
+  // the solver puts its interior shift.  Within 2-10 % of lambda_100 on the
+  // shared closed meshes (the one-term law, 4 pi k / area, is 1.6 times
+  // lambda_100 on the open teapot, whose shift it would put past
+  // lambda_101 / 2).  It depends on the frame alone, not on the previous one,
+  // so that a frame's eigenpairs do not depend on where it is in a sequence.
+  double weyl_estimate(const Component_spectrum& s, double boundary) const
+  {
+    const double k = double((std::min)(options_.number_of_eigenpairs, s.vertices.size()));
+    if(!(s.area > 0.)) return 0.;
+    const double four_pi = 4. * 3.14159265358979323846;
+    const double root = (std::sqrt(boundary * boundary + 4. * four_pi * k * s.area) - boundary) / (2. * s.area);
+    return root * root;
+  }
+
+  // Length of the mesh boundary in each component (edges between two real
+  // vertices whose face on one side holds a loop's virtual vertex).
+  std::vector<double> boundary_lengths(const Mesh_arrays& a) const
+  {
+    std::vector<double> length(std::size_t(number_of_components_), 0.);
+    for(index h = 0; h < a.number_of_halfedges(); ++h) {
+      const index u = a.target[std::size_t(h)], v = a.target[std::size_t(h ^ 1)];
+      const index n = a.next[std::size_t(h)];
+      if(a.is_virtual(u) || a.is_virtual(v) || n < 0 || !a.is_virtual(a.target[std::size_t(n)])) continue;
+      length[std::size_t(component_[std::size_t(u)])] += a.length[std::size_t(h >> 1)];
+    }
+    return length;
+  }
+
   void check_options() const
   {
     if(options_.number_of_eigenpairs < 2)

@@ -4,12 +4,13 @@
 // The smallest eigenpairs of S phi = lambda M phi (S symmetric positive
 // semi-definite and sparse, M diagonal positive) by Spectra's
 // shift-and-invert Lanczos solver (`SymGEigsShiftSolver`), with the sparse
-// Cholesky factorisation of S - sigma M kept between calls.
+// LDL^T factorisation of S - sigma M kept between calls.
 //
 // Why not Spectra's own `SymShiftInvert` operator: it factors S - sigma M
 // with `SparseLU` (a general unsymmetric LU) and repeats the whole analysis
-// on every call.  S - sigma M is symmetric positive definite for sigma < 0,
-// so a Cholesky (`SimplicialLDLT`) is enough; and frames of a mesh sequence
+// on every call.  S - sigma M is symmetric (positive definite for sigma < 0,
+// indefinite for an interior shift), so an LDL^T (`SimplicialLDLT`) is
+// enough; and frames of a mesh sequence
 // share their connectivity, so the fill-reducing ordering and the symbolic
 // factorisation are computed once and only the numeric factorisation is
 // redone per frame.
@@ -69,8 +70,20 @@ struct Eigensolver_options
   /// `solve_warm()` accepts the Rayleigh-Ritz pairs from the given start when
   /// every residual `||S phi - lambda M phi|| / ||M phi||` is at most this
   /// times the largest of the `k` eigenvalues (a scale-free bound: the
-  /// eigenvalues are then within this relative error of the exact ones).
+  /// eigenvalues are then within this relative error of the exact ones);
+  /// the pairs of an interior shift (below) must meet the same bound.
   double warm_tolerance = 1e-8;
+  /// `solve()` given an estimate of lambda_k first shifts to this fraction
+  /// of it, inside the wanted part of the spectrum, where Lanczos converges
+  /// in one basis instead of 2.5 k solves (the shared cat and horse frames:
+  /// 202 operator applications instead of 253, a third less time); 0 turns
+  /// it off.  Any shift below lambda_{k+1} / 2 gives the k smallest
+  /// eigenpairs as the k nearest it, so 0.4 tolerates an estimate 1.25
+  /// times too large (at 0.3 a third of the shared meshes needed a restart
+  /// again); the result is kept only when Sylvester's inertia count proves
+  /// that no eigenvalue was missed.  Components of fewer than 10 k vertices
+  /// are solved about the negative shift only.
+  double interior_shift = 0.4;
 };
 
 namespace internal {
@@ -112,7 +125,9 @@ struct Diagonal_product
 /// Computes the `k` smallest eigenpairs of `S phi = lambda M phi` (S sparse
 /// symmetric positive semi-definite, M a positive diagonal) by shift and
 /// invert about a shift `sigma < 0`, so that S - sigma M is positive definite
-/// (a zero shift makes it singular: S 1 = 0).
+/// (a zero shift makes it singular: S 1 = 0), or, given an estimate of
+/// lambda_k, first about a shift inside the wanted spectrum, checked by
+/// Sylvester's law of inertia (`Eigensolver_options::interior_shift`).
 ///
 /// The object keeps the ordering and symbolic factorisation of the last
 /// pattern it saw.  A later matrix whose pattern is contained in it (the
@@ -141,24 +156,55 @@ public:
     if(std::size_t(n) <= options_.dense_limit || 2 * k + 1 > std::size_t(n)) return dense(S, mass, k);
 
     factor(S, mass, sigma);
-    Factored_op op{this, sigma};
-    internal::Diagonal_product mop{&mass};
-    const std::size_t ncv = options_.basis_size ? options_.basis_size : (std::min)(std::size_t(n), 2 * k + 1);
-    Spectra::SymGEigsShiftSolver<Factored_op, internal::Diagonal_product, Spectra::GEigsMode::ShiftInvert>
-      eigs(op, mop, Eigen::Index(k), Eigen::Index((std::max)(ncv, k + 1)), sigma);
-    const Eigen::VectorXd start = internal::lanczos_start_vector(n);
-    eigs.init(start.data());
-    eigs.compute(Spectra::SortRule::LargestMagn, Eigen::Index(options_.max_restarts), options_.tolerance,
-                 Spectra::SortRule::SmallestAlge);
-    if(eigs.info() != Spectra::CompInfo::Successful)
+    if(!lanczos(mass, sigma, k, r))
       throw Bad_input(Input_problem::invalid_parameter,
                       "the Laplace-Beltrami eigensolver did not converge for " + std::to_string(k) +
                         " eigenpairs of a component of " + std::to_string(n) + " vertices");
-    r.values = eigs.eigenvalues();
-    r.vectors = eigs.eigenvectors();
-    r.restarts = std::size_t(eigs.num_iterations());
-    r.solves = std::size_t(eigs.num_operations());
     return r;
+  }
+
+  /// The same, shifting first to `interior_shift * lambda_k_estimate` (an
+  /// estimate of the k-th eigenvalue: the previous frame's, or Weyl's law
+  /// 4 pi k / area).  S - sigma M is then indefinite, which LDL^T factors as
+  /// well; the k pairs nearest that shift are kept when every one converged
+  /// and S - tau M, tau just above the largest of them, has exactly k
+  /// negative pivots (so they are the k smallest); otherwise, or when the
+  /// estimate is not positive, the solve about `sigma` runs.
+  Eigenpairs solve(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma, std::size_t k,
+                   double lambda_k_estimate)
+  {
+    const Eigen::Index n = S.rows();
+    k = (std::min)(k, std::size_t(n));
+    const double shift = options_.interior_shift * lambda_k_estimate;
+    // Below 10 vertices per eigenpair the discrete eigenvalues fall well
+    // below Weyl's law (the teapot's lid, spout and handle, 450 vertices:
+    // lambda_100 is 0.76-0.79 of it), and the shift would be refused.
+    if(k == 0 || !(shift > 0.) || !std::isfinite(shift) || std::size_t(n) <= options_.dense_limit ||
+       std::size_t(n) < 10 * k)
+      return solve(S, mass, sigma, k);
+    prepare(S);
+    scatter(S, mass, shift);
+    ldlt_->factorize(pattern_);
+    ++factorizations_;
+    if(ldlt_->info() == Eigen::Success) {
+      Eigenpairs r;
+      if(lanczos(mass, shift, k, r)) {
+        // LDL^T without pivoting of an indefinite matrix may lose accuracy
+        // (a small pivot), which Spectra's test on the Ritz values of the
+        // inexact operator would not see: the residuals on (S, M) are checked
+        // too (one sparse product, a few per cent of the solve).
+        const double largest = r.values.cwiseAbs().maxCoeff();
+        const Eigen::MatrixXd SP = S * r.vectors;
+        bool converged = true;
+        for(Eigen::Index i = 0; i < Eigen::Index(k) && converged; ++i) {
+          const Eigen::VectorXd Mphi = mass.cwiseProduct(r.vectors.col(i));
+          converged = (SP.col(i) - r.values[i] * Mphi).norm() <= options_.warm_tolerance * largest * Mphi.norm();
+        }
+        if(converged && negative_pivots(S, mass, r.values[Eigen::Index(k) - 1] + 1e-6 * largest) == k) return r;
+      }
+    }
+    ++interior_failures_;
+    return solve(S, mass, sigma, k);
   }
 
   /// A warm start for the next frame of a sequence: the Rayleigh-Ritz pairs
@@ -267,8 +313,34 @@ public:
   std::size_t number_of_analyses() const { return analyses_; }
   /// Numeric factorisations done so far (one per sparse solve).
   std::size_t number_of_factorizations() const { return factorizations_; }
+  /// Solves about an interior shift that were refused (and redone about
+  /// the negative shift).
+  std::size_t number_of_interior_failures() const { return interior_failures_; }
 
 private:
+  // The k eigenpairs of (S, M) nearest `sigma` by Spectra's shift-invert
+  // Lanczos on the factorisation of S - sigma M held by `ldlt_`, by
+  // increasing eigenvalue; false if it did not converge.
+  bool lanczos(const Eigen::VectorXd& mass, double sigma, std::size_t k, Eigenpairs& r) const
+  {
+    const Eigen::Index n = mass.size();
+    Factored_op op{this, sigma};
+    internal::Diagonal_product mop{&mass};
+    const std::size_t ncv = options_.basis_size ? options_.basis_size : (std::min)(std::size_t(n), 2 * k + 1);
+    Spectra::SymGEigsShiftSolver<Factored_op, internal::Diagonal_product, Spectra::GEigsMode::ShiftInvert>
+      eigs(op, mop, Eigen::Index(k), Eigen::Index((std::max)(ncv, k + 1)), sigma);
+    const Eigen::VectorXd start = internal::lanczos_start_vector(n);
+    eigs.init(start.data());
+    eigs.compute(Spectra::SortRule::LargestMagn, Eigen::Index(options_.max_restarts), options_.tolerance,
+                 Spectra::SortRule::SmallestAlge);
+    if(eigs.info() != Spectra::CompInfo::Successful) return false;
+    r.values = eigs.eigenvalues();
+    r.vectors = eigs.eigenvectors();
+    r.restarts = std::size_t(eigs.num_iterations());
+    r.solves = std::size_t(eigs.num_operations());
+    return true;
+  }
+
   struct Factored_op
   {
     typedef double Scalar;
@@ -361,7 +433,7 @@ private:
   typedef Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower> Ldlt;
   std::unique_ptr<Ldlt> ldlt_; // Eigen's solvers cannot be copied nor moved
   bool analysed_ = false;
-  std::size_t analyses_ = 0, factorizations_ = 0;
+  std::size_t analyses_ = 0, factorizations_ = 0, interior_failures_ = 0;
 };
 
 } // namespace Reeb_skeleton
