@@ -332,6 +332,19 @@ TEST_CASE("Shift-invert eigensolver: an interior shift gives the k smallest pair
   CHECK(misled.number_of_interior_failures() == 1);
   REQUIRE(f.values.size() == Eigen::Index(k));
   CHECK(f.values == reference.values);
+
+  // A fraction outside [0, 0.5) is refused by name; 0 turns the shift off.
+  for(double bad : {-0.1, 0.5, std::numeric_limits<double>::quiet_NaN()}) {
+    RS::Spectrum_options o;
+    o.solver.interior_shift = bad;
+    CHECK_THROWS_WITH(RS::Laplace_beltrami_spectrum(s.arrays, s.component, s.nc, o),
+                      Catch::Contains("interior_shift must be in [0, 0.5)"));
+  }
+  RS::Spectrum_options off;
+  off.solver.interior_shift = 0.;
+  off.number_of_eigenpairs = k;
+  const RS::Laplace_beltrami_spectrum plain(s.arrays, s.component, s.nc, off);
+  CHECK(plain.components()[0].eigenpairs.solves == reference.solves);
 }
 
 TEST_CASE("Shift-invert eigensolver: a converged warm start gives the cold answer; another is refused", "[spectral]")

@@ -224,6 +224,12 @@ private:
     if(!(options_.spectral_shift > 0.))
       throw Bad_input(Input_problem::invalid_parameter,
                       "spectral_shift must be > 0, got " + std::to_string(options_.spectral_shift));
+    // At 0.5 or more an exact estimate would put the shift at or past
+    // lambda_{k+1} / 2, where the k nearest pairs stop being the k smallest.
+    if(!(options_.solver.interior_shift >= 0. && options_.solver.interior_shift < 0.5))
+      throw Bad_input(Input_problem::invalid_parameter,
+                      "solver.interior_shift must be in [0, 0.5) (0: off), got " +
+                        std::to_string(options_.solver.interior_shift));
   }
 
   // Whether the new matrices of a component are bit for bit those of the

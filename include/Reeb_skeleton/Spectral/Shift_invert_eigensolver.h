@@ -82,7 +82,8 @@ struct Eigensolver_options
   /// times too large (at 0.3 a third of the shared meshes needed a restart
   /// again); the result is kept only when Sylvester's inertia count proves
   /// that no eigenvalue was missed.  Components of fewer than 10 k vertices
-  /// are solved about the negative shift only.
+  /// are solved about the negative shift only.  `Laplace_beltrami_spectrum`
+  /// requires it in [0, 0.5).
   double interior_shift = 0.4;
 };
 
