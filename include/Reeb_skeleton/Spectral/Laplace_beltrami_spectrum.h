@@ -34,8 +34,8 @@ struct Spectrum_options
   /// (8 pi on a sphere, about 10-20 on an animal), so that the wanted
   /// eigenvalues stay well separated after the transform.  Each solve first
   /// tries a shift inside the wanted spectrum, at `solver.interior_shift`
-  /// times Weyl's estimate 4 pi k / area of lambda_k, and falls back to this
-  /// one when the inertia count refuses it (`Shift_invert_eigensolver`).
+  /// times Weyl's estimate of lambda_k (with the boundary term), and falls
+  /// back to this one when it is refused (`Shift_invert_eigensolver`).
   double spectral_shift = 0.01;
   /// Triangulation the cotangent weights are computed on (named parameter
   /// `laplacian_triangulation`).

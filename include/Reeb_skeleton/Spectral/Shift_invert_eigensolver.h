@@ -164,13 +164,15 @@ public:
     return r;
   }
 
-  /// The same, shifting first to `interior_shift * lambda_k_estimate` (an
-  /// estimate of the k-th eigenvalue: the previous frame's, or Weyl's law
-  /// 4 pi k / area).  S - sigma M is then indefinite, which LDL^T factors as
-  /// well; the k pairs nearest that shift are kept when every one converged
-  /// and S - tau M, tau just above the largest of them, has exactly k
-  /// negative pivots (so they are the k smallest); otherwise, or when the
-  /// estimate is not positive, the solve about `sigma` runs.
+  /// The same, shifting first to `interior_shift * lambda_k_estimate`
+  /// (`lambda_k_estimate` estimates the k-th eigenvalue, e.g. by Weyl's law
+  /// as `Laplace_beltrami_spectrum` does).  S - sigma M is then indefinite,
+  /// which LDL^T factors as well; the k pairs nearest that shift are kept
+  /// when every one converged, every residual is within `warm_tolerance`
+  /// times lambda_k, and S - tau M, tau just above the largest of them, has
+  /// exactly k negative pivots (so they are the k smallest).  Otherwise, or
+  /// when the estimate is not positive, or the matrix has fewer than 10 k
+  /// rows, the solve about `sigma` runs.
   Eigenpairs solve(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma, std::size_t k,
                    double lambda_k_estimate)
   {
