@@ -11,7 +11,7 @@
 // - Spectra's default operator, SymShiftInvert, which factors with SparseLU
 //   ("sparselu");
 // - our solver as the package runs it ("ours": shifted inside the wanted
-//   spectrum, at 0.3 of Weyl's estimate of lambda_k, checked by inertia)
+//   spectrum, at 0.4 of Weyl's estimate of lambda_k, checked by inertia)
 //   and about the bare solves' negative shift ("ours_negative_shift").
 //
 //   kinematic_benchmark [SHARED_DATA_DIR] [--quick]
@@ -272,10 +272,11 @@ int main(int argc, char** argv)
       }
       {
         // As the package solves: shifted inside the spectrum, at a fraction
-        // of Weyl's estimate of lambda_k (Laplace_beltrami_spectrum).
+        // of Weyl's estimate of lambda_k (as Laplace_beltrami_spectrum; the
+        // shared sequences are closed: no boundary term).
         const double t = cpu_seconds();
         RS::Shift_invert_eigensolver solver;
-        const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k, 4. * CGAL_PI * double(k) / L.area);
+        const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k, RS::internal::weyl_estimate(k, L.area, 0.));
         row.ours = (std::min)(row.ours, cpu_seconds() - t);
         if(rep == 1) solve_line(q.model, "ours", row.ours, e.restarts);
       }

@@ -304,7 +304,7 @@ TEST_CASE("Shift-invert eigensolver: an interior shift gives the k smallest pair
   options.dense_limit = 0;
   RS::Shift_invert_eigensolver reference_solver(options), solver(options);
   const RS::Eigenpairs reference = reference_solver.solve(L.stiffness, L.mass, sigma, k);
-  const double weyl = 4. * CGAL_PI * double(k) / L.area;
+  const double weyl = RS::internal::weyl_estimate(k, L.area, 0.);
   REQUIRE(reference.values[Eigen::Index(k) - 1] == Approx(weyl).epsilon(0.25)); // what the spectrum passes
 
   const RS::Eigenpairs e = solver.solve(L.stiffness, L.mass, sigma, k, weyl);

@@ -639,7 +639,6 @@ private:
     });
   }
 
-
   // Every vertex's invariants at one radius from the centres' (`at_centre`,
   // by centre, and their `weights`): the weighted means of A, L, f_com,
   // d_min / r and H; kappa from the mean d_min / r; open where most of the

@@ -14,11 +14,34 @@
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/Mesh_arrays.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace Reeb_skeleton {
+
+namespace internal {
+
+/// Weyl's law with its boundary term, N(lambda) ~ (area lambda + boundary
+/// sqrt(lambda)) / (4 pi) for Neumann conditions, solved for N = k: the
+/// estimate of lambda_k that `Laplace_beltrami_spectrum` gives the
+/// eigensolver's interior shift (0 for a component without area).  Within
+/// 2-10 % of lambda_100 on the shared closed meshes; the one-term law,
+/// 4 pi k / area, is 1.6 times lambda_100 on the open teapot, whose shift it
+/// would put past lambda_101 / 2.  It depends on the frame alone, not on the
+/// previous one, so that a frame's eigenpairs do not depend on where it is
+/// in a sequence.
+inline double weyl_estimate(std::size_t k, double area, double boundary)
+{
+  if(!(area > 0.)) return 0.;
+  const double four_pi = 4. * 3.14159265358979323846;
+  const double root = (std::sqrt(boundary * boundary + 4. * four_pi * double(k) * area) - boundary) / (2. * area);
+  return root * root;
+}
+
+} // namespace internal
 
 /// \ingroup PkgReebSkeletonSpectral
 /// Options of `Laplace_beltrami_spectrum`.
@@ -142,8 +165,9 @@ public:
         ++warm_;
       } else {
         const double sigma = -options_.spectral_shift / s.area;
+        const std::size_t k = (std::min)(options_.number_of_eigenpairs, s.vertices.size());
         s.eigenpairs = solvers_[c].solve(L[c].stiffness, s.mass, sigma, options_.number_of_eigenpairs,
-                                         weyl_estimate(s, boundary[c]));
+                                         internal::weyl_estimate(k, s.area, boundary[c]));
         ++cold_;
       }
       if(options_.warm_start) last_stiffness_[c] = std::move(L[c].stiffness);
@@ -186,22 +210,6 @@ public:
   }
 
 private:
-  // Weyl's law with its boundary term, N(lambda) ~ (area lambda + boundary
-  // sqrt(lambda)) / (4 pi) for Neumann conditions, solved for N = k: where
-  // the solver puts its interior shift.  Within 2-10 % of lambda_100 on the
-  // shared closed meshes (the one-term law, 4 pi k / area, is 1.6 times
-  // lambda_100 on the open teapot, whose shift it would put past
-  // lambda_101 / 2).  It depends on the frame alone, not on the previous one,
-  // so that a frame's eigenpairs do not depend on where it is in a sequence.
-  double weyl_estimate(const Component_spectrum& s, double boundary) const
-  {
-    const double k = double((std::min)(options_.number_of_eigenpairs, s.vertices.size()));
-    if(!(s.area > 0.)) return 0.;
-    const double four_pi = 4. * 3.14159265358979323846;
-    const double root = (std::sqrt(boundary * boundary + 4. * four_pi * k * s.area) - boundary) / (2. * s.area);
-    return root * root;
-  }
-
   // Length of the mesh boundary in each component (edges between two real
   // vertices whose face on one side holds a loop's virtual vertex).
   std::vector<double> boundary_lengths(const Mesh_arrays& a) const

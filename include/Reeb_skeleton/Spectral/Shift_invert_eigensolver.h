@@ -185,27 +185,14 @@ public:
     if(k == 0 || !(shift > 0.) || !std::isfinite(shift) || std::size_t(n) <= options_.dense_limit ||
        std::size_t(n) < 10 * k)
       return solve(S, mass, sigma, k);
-    prepare(S);
-    scatter(S, mass, shift);
-    ldlt_->factorize(pattern_);
-    ++factorizations_;
-    if(ldlt_->info() == Eigen::Success) {
-      Eigenpairs r;
-      if(lanczos(mass, shift, k, r)) {
-        // LDL^T without pivoting of an indefinite matrix may lose accuracy
-        // (a small pivot), which Spectra's test on the Ritz values of the
-        // inexact operator would not see: the residuals on (S, M) are checked
-        // too (one sparse product, a few per cent of the solve).
-        const double largest = r.values.cwiseAbs().maxCoeff();
-        const Eigen::MatrixXd SP = S * r.vectors;
-        bool converged = true;
-        for(Eigen::Index i = 0; i < Eigen::Index(k) && converged; ++i) {
-          const Eigen::VectorXd Mphi = mass.cwiseProduct(r.vectors.col(i));
-          converged = (SP.col(i) - r.values[i] * Mphi).norm() <= options_.warm_tolerance * largest * Mphi.norm();
-        }
-        if(converged && negative_pivots(S, mass, r.values[Eigen::Index(k) - 1] + 1e-6 * largest) == k) return r;
-      }
-    }
+    Eigenpairs r;
+    // LDL^T without pivoting of an indefinite matrix may lose accuracy (a
+    // small pivot), which Spectra's test on the Ritz values of the inexact
+    // operator would not see: the residuals on (S, M) are checked too (one
+    // sparse product, a few per cent of the solve).
+    if(refactor(S, mass, shift) && lanczos(mass, shift, k, r) &&
+       residuals_within(S * r.vectors, r.vectors, r.values, mass) && none_missed(S, mass, r.values))
+      return r;
     ++interior_failures_;
     return solve(S, mass, sigma, k);
   }
@@ -258,20 +245,13 @@ public:
     Eigen::MatrixXd Y = start.vectors * C;
     Eigen::MatrixXd SY = SP * C;
     const Eigen::VectorXd& theta = es.eigenvalues();
-    const double largest = theta.cwiseAbs().maxCoeff();
-    for(Eigen::Index i = 0; i < k; ++i) {
+    for(Eigen::Index i = 0; i < k; ++i)
       if(Y.col(i).dot(MP.col(i)) < 0.) Y.col(i) = -Y.col(i), SY.col(i) = -SY.col(i);
-      const Eigen::VectorXd My = mass.cwiseProduct(Y.col(i));
-      if(!((SY.col(i) - theta[i] * My).norm() <= options_.warm_tolerance * largest * My.norm())) return false;
-    }
+    if(!residuals_within(SY, Y, theta, mass)) return false;
     const Eigen::MatrixXd gram = Y.transpose() * mass.asDiagonal() * Y;
     if(!((gram - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() <= 1e-8)) return false;
-    // No eigenvalue below the Ritz values was missed: Ritz values bound the
-    // eigenvalues from above (theta_i >= lambda_i), so exactly k eigenvalues
-    // below tau = theta_k (1 + 1e-6) means the k Ritz pairs are the k
-    // smallest.  An eigenvalue within 1e-6 above theta_k fails the test
-    // (falls back to the cold solve), which is rare and safe.
-    if(negative_pivots(S, mass, theta[k - 1] + 1e-6 * largest) != std::size_t(k)) return false;
+    // Ritz values bound the eigenvalues from above (theta_i >= lambda_i).
+    if(!none_missed(S, mass, theta)) return false;
     out.values = theta;
     out.vectors = std::move(Y);
     out.restarts = out.solves = 0;
@@ -287,11 +267,7 @@ public:
   /// `solve()` factors anew).
   std::size_t negative_pivots(const Sparse_matrix& S, const Eigen::VectorXd& mass, double tau)
   {
-    prepare(S);
-    scatter(S, mass, tau);
-    ldlt_->factorize(pattern_);
-    ++factorizations_;
-    if(ldlt_->info() != Eigen::Success) return std::size_t(-1);
+    if(!refactor(S, mass, tau)) return std::size_t(-1);
     return std::size_t((ldlt_->vectorD().array() < 0.).count());
   }
 
@@ -389,13 +365,45 @@ private:
     }
   }
 
-  void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  // Factors S - sigma M on the kept ordering; false if LDL^T fails.
+  bool refactor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
   {
     prepare(S);
     scatter(S, mass, sigma);
     ldlt_->factorize(pattern_);
     ++factorizations_;
-    if(ldlt_->info() != Eigen::Success)
+    return ldlt_->info() == Eigen::Success;
+  }
+
+  // Whether every residual ||S y_i - values_i M y_i|| / ||M y_i|| is at most
+  // `warm_tolerance` times the largest |value| (`SY` = S Y): the test of a
+  // converged solve that did not come from a plain cold Lanczos run.
+  bool residuals_within(const Eigen::MatrixXd& SY, const Eigen::MatrixXd& Y, const Eigen::VectorXd& values,
+                        const Eigen::VectorXd& mass) const
+  {
+    const double bound = options_.warm_tolerance * values.cwiseAbs().maxCoeff();
+    for(Eigen::Index i = 0; i < Y.cols(); ++i) {
+      const Eigen::VectorXd My = mass.cwiseProduct(Y.col(i));
+      if(!((SY.col(i) - values[i] * My).norm() <= bound * My.norm())) return false;
+    }
+    return true;
+  }
+
+  // No eigenvalue below `values` (increasing, each the Rayleigh quotient of
+  // one of k M-orthonormal vectors) was missed: S - tau M, tau = values_k +
+  // 1e-6 max |values|, has exactly k negative pivots, so the k pairs are the
+  // k smallest (Sylvester's law of inertia).  An eigenvalue within that
+  // margin above values_k fails the test (the caller falls back to the cold
+  // solve), which is rare and safe.
+  bool none_missed(const Sparse_matrix& S, const Eigen::VectorXd& mass, const Eigen::VectorXd& values)
+  {
+    const Eigen::Index k = values.size();
+    return negative_pivots(S, mass, values[k - 1] + 1e-6 * values.cwiseAbs().maxCoeff()) == std::size_t(k);
+  }
+
+  void factor(const Sparse_matrix& S, const Eigen::VectorXd& mass, double sigma)
+  {
+    if(!refactor(S, mass, sigma))
       throw Bad_input(Input_problem::invalid_parameter,
                       "the shifted Laplace-Beltrami matrix of a component of " + std::to_string(S.rows()) +
                         " vertices cannot be factored (not positive definite)");
