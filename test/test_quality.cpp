@@ -330,6 +330,29 @@ TEST_CASE("Tailor regions at the shape's scale: a star with k arms gives k regio
   }
 }
 
+TEST_CASE("Tailor regions at the shape's scale: a plush toy's stubby ends give one region and one leaf each",
+          "[quality][tailor]")
+{
+  // Limbs and ears no longer than 1.6 times their radius: the crossed
+  // extrema miss most of them (doc/shape_quality.md, "Stubby protrusions"),
+  // the scale-disc caps do not.  The level reached at this resolution: every
+  // point on its own tip, at most one tip missed per toy, one in all.
+  std::size_t matched = 0;
+  for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u}) {
+    const T::Shape_instance& s = instance("plush", seed, T::Shape_variant::clean);
+    REQUIRE(s.truth.tips.size() == 6);
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    const auto r = RS::affine_invariant_skeleton(m);
+    INFO("plush " << seed);
+    const T::Tip_score tips = T::score_tips(s, positions(m, r.feature_points));
+    CHECK(tips.matched == r.feature_points.size());
+    CHECK(tips.matched >= 5);
+    CHECK(RS::leaves(r.skeleton).size() == r.feature_points.size());
+    matched += tips.matched;
+  }
+  CHECK(matched >= 23);
+}
+
 TEST_CASE("Invariance: similarity and mesh type leave the answers unchanged", "[quality][invariance]")
 {
   for(const char* family : {"hand", "quadruped"}) {

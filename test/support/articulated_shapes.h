@@ -33,6 +33,7 @@
 // Families: star (3-8 arms), hand (5 fingers with phalanges, a forearm),
 // quadruped (4 two-segment legs, neck and head, tail), humanoid (head on a
 // neck, arms, legs with feet), octopus (mantle and 8 tapering tentacles),
+// plush (a teddy: round body and head, four stubby limbs, two ears),
 // cup (genus 1), torus (plain, chains of genus 2-3, or with arms),
 // necked_tube (1-3 necks of known radius), tapered_tube (monotone radius, no
 // neck).  Everything is deterministic for a seed (Seeded_random, libm only).
@@ -773,6 +774,52 @@ inline Shape_model octopus(std::uint32_t seed)
   return b.finish();
 }
 
+/// A plush toy: a round body and a round head with short, blunt limbs and
+/// two small ears, whose ends are wider than their length (the stubby
+/// protrusions of a teddy bear, where the other families' limbs are tubes
+/// several times longer than wide).  Six tips: four paws and two ears; eight
+/// parts.
+inline Shape_model plush(std::uint32_t seed)
+{
+  Dice dice(seed);
+  Model_builder b("plush", seed);
+  Ellipsoid body;
+  body.a = {{0.55 * dice.uniform(0.9, 1.15), 0.45 * dice.uniform(0.9, 1.15), 0.7 * dice.uniform(0.9, 1.1)}};
+  b.add_ellipsoid(body);
+  const double ax = body.a[0], ay = body.a[1], az = body.a[2];
+  const double Rh = dice.uniform(0.38, 0.48);
+  Ellipsoid head;
+  head.c = {0, dice.uniform(-0.05, 0.1), az + 0.7 * Rh};
+  head.a = {{Rh * dice.uniform(1.0, 1.12), Rh * dice.uniform(0.9, 1.05), Rh}};
+  b.add_ellipsoid(head, 0.12);
+  // arms at the shoulders and legs at the hips, each a stub of length
+  // 0.8-1.6 times its radius beyond the body, its paw as wide as its root
+  for(int side = -1; side <= 1; side += 2) {
+    const double R = dice.uniform(0.15, 0.2);
+    const Vec d = unit({double(side), dice.uniform(0.2, 0.8), -dice.uniform(0.2, 0.9)});
+    Limb l = chain({side * 0.5 * ax, 0.1 * ay, 0.45 * az}, {d}, {0.5 * ax + dice.uniform(0.8, 1.6) * R},
+                   {R, R * dice.uniform(0.95, 1.15)}, 0.5 * R);
+    b.add_limb(l);
+  }
+  for(int side = -1; side <= 1; side += 2) {
+    const double R = dice.uniform(0.19, 0.26);
+    const Vec d = unit({side * dice.uniform(0.1, 0.5), dice.uniform(0.3, 1.0), -dice.uniform(0.3, 1.0)});
+    Limb l = chain({side * 0.45 * ax, 0.1 * ay, -0.55 * az}, {d}, {0.45 * az + dice.uniform(0.8, 1.6) * R},
+                   {R, R * dice.uniform(0.95, 1.15)}, 0.5 * R);
+    b.add_limb(l);
+  }
+  // ears on the upper sides of the head
+  for(int side = -1; side <= 1; side += 2) {
+    const double R = Rh * dice.uniform(0.25, 0.35);
+    const Vec d = unit({side * dice.uniform(0.5, 0.9), dice.uniform(-0.2, 0.2), 1});
+    Limb l = chain(head.c + 0.5 * Rh * d, {d}, {0.5 * Rh + dice.uniform(0.6, 1.1) * R}, {R, R * dice.uniform(0.9, 1.1)},
+                   0.4 * R);
+    b.add_limb(l);
+  }
+  b.set_genus(0);
+  return b.finish();
+}
+
 inline Shape_model cup(std::uint32_t seed)
 {
   Dice dice(seed);
@@ -933,8 +980,8 @@ inline Shape_model tapered_tube(std::uint32_t seed)
 /// The families, by name.
 inline const std::vector<std::string>& family_names()
 {
-  static const std::vector<std::string> names = {"star",    "hand", "quadruped", "humanoid",    "octopus",
-                                                 "cup",     "torus", "necked_tube", "tapered_tube"};
+  static const std::vector<std::string> names = {"star", "hand",  "quadruped",   "humanoid",     "octopus",
+                                                 "plush", "cup", "torus", "necked_tube", "tapered_tube"};
   return names;
 }
 
@@ -945,6 +992,7 @@ inline Shape_model make_model(const std::string& family, std::uint32_t seed)
   if(family == "quadruped") return quadruped(seed);
   if(family == "humanoid") return humanoid(seed);
   if(family == "octopus") return octopus(seed);
+  if(family == "plush") return plush(seed);
   if(family == "cup") return cup(seed);
   if(family == "torus") return torus(seed);
   if(family == "necked_tube") return necked_tube(seed);
