@@ -11,7 +11,7 @@
 // Output: one JSON line per model and method, then a summary table.  Our
 // method runs three times: with the package's defaults ("tierny"), without
 // the merge of parts ("unmerged", merge_parts(false)) and with the
-// paper's literal rules ("literal": 1-ring extrema, every strong concavity
+// paper's literal rules ("literal": 1-ring extrema crossed within epsilon, every strong concavity
 // minimum, the sweep's regions as they are).  Part counts are also given
 // against the median count of the humans' segmentations of the model.
 // Nothing here was tuned on these models.
@@ -331,6 +331,7 @@ int main(int argc, char** argv)
         const Stopwatch watch;
         const auto r = literal ? RS::enhanced_topological_skeleton(
                                    m, P::extrema_rule(RS::Extrema_rule::literal)
+                                        .extrema_crossing(RS::Extrema_crossing::epsilon_ball)
                                         .constriction_rule(RS::Constriction_rule::concavity)
                                         .connected_parts(false)
                                         .merge_parts(false))
@@ -412,7 +413,8 @@ int main(int argc, char** argv)
                "averages: the median of that ratio over the models)\n";
   std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map (the package's defaults), unmerged = "
                "the same with merge_parts(false), literal = the "
-               "same with the paper's rules (extrema_rule literal, constriction_rule concavity, connected_parts "
+               "same with the paper's rules (extrema_rule literal, extrema_crossing epsilon_ball, constriction_rule "
+               "concavity, connected_parts "
                "false, merge_parts false), sdf = "
                "CGAL::segmentation_via_sdf_values() with default parameters, human = each human "
                "segmentation against the other humans of the model (leave one out; seconds not measured)\n";

@@ -180,6 +180,36 @@ TEST_CASE("Crossed extrema: a blunt end wider than epsilon (an octopus' mantle) 
     }
 }
 
+TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their points through the sum",
+          "[quality][crossing]")
+{
+  // Limbs and ears no longer than 1.6 times their radius: the two ends'
+  // extrema on a stub lie farther apart than epsilon, with caps too small to
+  // hold each other, and a stub pointing at one end is no extremum of its
+  // distance; the maximum of fg1 + fg2 near the unpaired extremum is the
+  // point (doc/shape_quality.md, "Stubby protrusions").  The level reached
+  // at this resolution: every point on its own tip, at most one tip missed
+  // per mesh, one of the 48 in all; the crossing by caps finds two or three.
+  std::size_t matched = 0;
+  for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u})
+    for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {
+      const T::Shape_instance& s = instance("plush", seed, variant);
+      REQUIRE(s.truth.tips.size() == 6);
+      const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+      std::vector<Mesh::Vertex_index> sum, cap;
+      RS::crossed_extrema_feature_points(m, std::back_inserter(sum));
+      RS::crossed_extrema_feature_points(
+        m, std::back_inserter(cap), RS::parameters::extrema_crossing(RS::Extrema_crossing::epsilon_ball_or_cap));
+      const T::Tip_score t = T::score_tips(s, positions(m, sum)), c = T::score_tips(s, positions(m, cap));
+      INFO("plush seed " << seed << " " << T::to_string(variant));
+      CHECK(t.matched == t.points);
+      CHECK(t.matched >= 5);
+      CHECK(c.matched <= 3);
+      matched += t.matched;
+    }
+  CHECK(matched >= 47);
+}
+
 TEST_CASE("Crossed extrema: the cap of an extremum is its component above the saddle of the union-find",
           "[quality][crossing]")
 {
@@ -418,6 +448,7 @@ TEST_CASE("Scale: the new rules and the paper's give the same answers at any sca
   // What a user reads first: the counts, and the parts themselves.
   auto run = [](const Mesh& m, bool literal) {
     const auto t = literal ? RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                                    .extrema_crossing(RS::Extrema_crossing::epsilon_ball)
                                                                     .constriction_rule(RS::Constriction_rule::concavity)
                                                                     .connected_parts(false))
                            : RS::enhanced_topological_skeleton(m);

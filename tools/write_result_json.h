@@ -110,7 +110,9 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"cutoff", o.cutoff},
     {"refine", c.refine == 1},
     {"extrema", c.extrema == RS::Extrema_rule::literal ? "literal" : "persistent"},
-    {"extrema_crossing", c.crossing == RS::Extrema_crossing::epsilon_ball ? "ball" : "cap"},
+    {"extrema_crossing", c.crossing == RS::Extrema_crossing::epsilon_ball          ? "ball"
+                         : c.crossing == RS::Extrema_crossing::epsilon_ball_or_cap ? "cap"
+                                                                                   : "sum"},
     {"constriction_rule", c.constrictions == RS::Constriction_rule::concavity ? "concavity" : "narrowing"},
     {"region_rule", c.regions == RS::Feature_region_rule::components ? "components" : "discs"},
     {"connected_parts", c.connected_parts},

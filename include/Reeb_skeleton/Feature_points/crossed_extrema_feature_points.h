@@ -51,12 +51,26 @@ enum class Extrema_crossing {
   /// Within `epsilon`, or each in the other's cap: the vertices that join the
   /// extremum's component of the superlevel sets (sublevel for a minimum)
   /// before it dies at its saddle, the part of the shape the extremum is the
-  /// extremity of (default).  On a protrusion whose end is wider than
+  /// extremity of.  On a protrusion whose end is wider than
   /// `epsilon` times the diameter (a head, a mantle) the two ends of the
   /// diameter reach it from opposite sides and its extrema of `fg1` and
   /// `fg2` lie on opposite sides of its dome, farther apart than `epsilon`;
   /// they are still both extremities of that protrusion.  No threshold.
-  epsilon_ball_or_cap
+  epsilon_ball_or_cap,
+  /// As `epsilon_ball_or_cap`, and an extremum of `fg1` or `fg2` that no
+  /// extremum of the other function crosses still makes a point when a
+  /// maximum of the sum `fg1 + fg2` lies within 2 `epsilon` of it (2
+  /// `epsilon`: two vertices within `epsilon` of a common one, the paper's
+  /// own bound); the point is that maximum (default).  On a protrusion
+  /// shorter than about its width (a teddy's paw, an ear) the two ends'
+  /// extrema lie farther apart than `epsilon` with caps too small to hold
+  /// each other, and a stub that points at one end is no extremum of that
+  /// end's distance at all; but walking out along the stub the sum still
+  /// grows, so its end is a maximum of the sum.  The sum's maxima are those
+  /// of persistence at least three times `extrema_persistence`
+  /// (`internal::sum_persistence_factor`), under either `Extrema_rule`.
+  /// doc/shape_quality.md, "Stubby protrusions".
+  epsilon_ball_cap_or_sum
 };
 
 namespace internal {
@@ -68,6 +82,16 @@ namespace internal {
 /// 0.08 starts losing short limbs; the lowest keeps the short protrusions
 /// of real meshes (fingers) best (doc/shape_quality.md).
 constexpr double default_persistence_factor = 0.2;
+
+/// The persistence a maximum of (fg1 + fg2) / 2 needs under
+/// `Extrema_crossing::epsilon_ball_cap_or_sum`, as a multiple of the
+/// extrema's: 3 (0.03 for epsilon = 0.05).  On the tuning split with the
+/// stubby plush family (280 meshes, the feature-point stage alone) 1x gives
+/// 274 exact counts, 2x and 3x 279, 4x 276, 5x 257; below 3x the round body
+/// of a coarse four-armed star (test_skeleton) gets three maxima of the sum
+/// beside the far-side extrema of each end's distance, which the crossing
+/// had rejected (doc/shape_quality.md).
+constexpr double sum_persistence_factor = 3.;
 
 /// What the feature-point stage computes, per connected component `c`:
 /// the diameter end points `vs1[c]`, `vs2[c]`, its length `diameter[c]`;
@@ -568,6 +592,68 @@ inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, con
   return out;
 }
 
+/// The vertices of `e` that are maxima of `f`: no real neighbour is higher
+/// (members of plateaus of maxima included).
+inline std::vector<Mesh_arrays::index> maxima_among(const Mesh_arrays& a, const std::vector<double>& f,
+                                                    const std::vector<Mesh_arrays::index>& e)
+{
+  std::vector<Mesh_arrays::index> out;
+  for(Mesh_arrays::index v : e) {
+    bool top = true;
+    for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); top && h != a.out_halfedges_end(v); ++h)
+      top = a.is_virtual(a.target[*h]) || !(f[std::size_t(a.target[*h])] > f[std::size_t(v)]);
+    if(top) out.push_back(v);
+  }
+  return out;
+}
+
+/// `Extrema_crossing::epsilon_ball_cap_or_sum`: the persistent maxima of
+/// (fg1 + fg2) / 2 (`sum_persistence_factor` times `persistence`, whatever
+/// the extrema's rule: the sum is constant along a geodesic between the two
+/// ends, and its 1-ring maxima there are rounding) within 2 epsilon of an extremum the
+/// crossing left unpaired: an `e1` that is not a candidate (`paired1[i]` is
+/// 0), or an `e2` that crosses no `e1` (within epsilon or by caps).  By
+/// decreasing sum, ties by index.
+template <class Distance>
+std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
+                                               const Distance& dist, const Crossed_extrema& r,
+                                               const std::vector<Mesh_arrays::index>& e1,
+                                               const std::vector<Mesh_arrays::index>& e2,
+                                               const std::vector<char>& paired1, double epsilon, double persistence)
+{
+  typedef Mesh_arrays::index index;
+  const index n = a.number_of_real_vertices;
+  double radius = 0.;
+  for(double D : r.diameter) radius = std::max(radius, epsilon * D);
+  // The e2 that cross an e1, seen from the e2 side.
+  std::vector<double> to_e1;
+  dist(e1, to_e1, radius);
+  std::vector<char> paired2(e2.size(), 0);
+  for(std::size_t k = 0; k < e2.size(); ++k)
+    paired2[k] = to_e1[std::size_t(e2[k])] < epsilon * r.diameter[std::size_t(comp[std::size_t(e2[k])])];
+  for(index v : crossed_by_caps(a, r.fg2, r.fg1, e2, e1, paired2))
+    paired2[std::size_t(std::find(e2.begin(), e2.end(), v) - e2.begin())] = 1;
+  std::vector<index> unpaired;
+  for(std::size_t i = 0; i < e1.size(); ++i)
+    if(!paired1[i]) unpaired.push_back(e1[i]);
+  for(std::size_t k = 0; k < e2.size(); ++k)
+    if(!paired2[k]) unpaired.push_back(e2[k]);
+  if(unpaired.empty()) return {};
+
+  std::vector<double> sum(static_cast<std::size_t>(n));
+  for(index v = 0; v < n; ++v) sum[std::size_t(v)] = 0.5 * (r.fg1[std::size_t(v)] + r.fg2[std::size_t(v)]);
+  const std::vector<index> tops = maxima_among(a, sum, persistent_extrema(a, sum, sum_persistence_factor * persistence));
+  std::vector<double> to_unpaired;
+  dist(unpaired, to_unpaired, 2. * radius);
+  std::vector<index> out;
+  for(index v : tops)
+    if(to_unpaired[std::size_t(v)] < 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])]) out.push_back(v);
+  std::sort(out.begin(), out.end(), [&](index x, index y) {
+    return sum[std::size_t(x)] != sum[std::size_t(y)] ? sum[std::size_t(x)] > sum[std::size_t(y)] : x < y;
+  });
+  return out;
+}
+
 /// SPEC section 1 steps 1-2 on indices.  `dist` is a `VertexDistancePolicy`.
 template <class Distance>
 Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
@@ -575,7 +661,7 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
                                            double epsilon, int diameter_iterations,
                                            Extrema_rule rule = Extrema_rule::persistent,
                                            double persistence = -1.,
-                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
+                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_cap_or_sum)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
@@ -675,9 +761,15 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
   std::vector<char> crossed(e1.size(), 0);
   for(std::size_t i = 0; i < e1.size(); ++i)
     if(to_e2[e1[i]] < epsilon * r.diameter[comp[e1[i]]]) candidates.push_back(e1[i]), crossed[i] = 1;
-  if(crossing == Extrema_crossing::epsilon_ball_or_cap) {
+  std::vector<index> by_sum;
+  if(crossing != Extrema_crossing::epsilon_ball) {
     const std::vector<index> more = crossed_by_caps(a, r.fg1, r.fg2, e1, e2, crossed);
     candidates.insert(candidates.end(), more.begin(), more.end());
+    if(crossing == Extrema_crossing::epsilon_ball_cap_or_sum) {
+      std::vector<char> paired = crossed;
+      for(index v : more) paired[std::size_t(std::find(e1.begin(), e1.end(), v) - e1.begin())] = 1;
+      by_sum = crossed_by_sum(a, comp, dist, r, e1, e2, paired, epsilon, persistence);
+    }
   }
 
   // 3. Greedy acceptance by decreasing fg2, ties by index (SPEC resolution):
@@ -690,11 +782,11 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
   std::sort(candidates.begin(), candidates.end(), [&](index x, index y) {
     return r.fg2[x] != r.fg2[y] ? r.fg2[x] > r.fg2[y] : x < y;
   });
-  {
+  std::vector<char> blocked(n, 0);
+  auto accept = [&](const std::vector<index>& ordered) {
     std::vector<std::vector<index> > of(nc); // candidates per component, in acceptance order
-    for(index v : candidates) of[comp[v]].push_back(v);
+    for(index v : ordered) of[comp[v]].push_back(v);
     std::vector<std::size_t> next(nc, 0);
-    std::vector<char> blocked(n, 0);
     std::vector<double> around;
     std::vector<index> accepted_now, active;
     for(index c = 0; c < nc; ++c)
@@ -720,13 +812,27 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
       }
       active.swap(still);
     }
-    // Acceptance order within each component is kept; across components the
-    // points come round by round: put them back in the order of the
-    // sequential rule (by decreasing fg2, ties by index).
-    std::sort(r.points.begin(), r.points.end(), [&](index x, index y) {
-      return r.fg2[x] != r.fg2[y] ? r.fg2[x] > r.fg2[y] : x < y;
-    });
+  };
+  accept(candidates);
+  // The sum's maxima come after every crossed candidate (by decreasing
+  // sum), and none within epsilon of a point already accepted.
+  if(!by_sum.empty()) {
+    if(!r.points.empty()) {
+      double radius = 0.;
+      for(double D : r.diameter) radius = std::max(radius, epsilon * D);
+      std::vector<double> near;
+      dist(r.points, near, radius);
+      for(index v : by_sum)
+        if(near[v] < epsilon * r.diameter[comp[v]]) blocked[v] = 1;
+    }
+    accept(by_sum);
   }
+  // Acceptance order within each component is kept; across components the
+  // points come round by round: put them back in the order of the
+  // sequential rule (by decreasing fg2, ties by index).
+  std::sort(r.points.begin(), r.points.end(), [&](index x, index y) {
+    return r.fg2[x] != r.fg2[y] ? r.fg2[x] > r.fg2[y] : x < y;
+  });
 
   // A component always gets its diameter end points if nothing else.
   std::vector<char> has(nc, 0);
@@ -781,8 +887,8 @@ inline void check_diameter_iterations(int iterations)
 /// paper's 1-ring extrema), `extrema_persistence` (the persistence a
 /// persistent extremum needs, in [0, 1], as a fraction of the largest
 /// distance; default 0.2 `epsilon`), `extrema_crossing`
-/// (`Extrema_crossing::epsilon_ball_or_cap`, default, or `epsilon_ball`, SPEC
-/// 1.2 as resolved), `vertex_point_map`.
+/// (`Extrema_crossing::epsilon_ball_cap_or_sum`, default, `epsilon_ball_or_cap`,
+/// or `epsilon_ball`, SPEC 1.2 as resolved), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
 OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIterator out,
@@ -795,7 +901,7 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const Extrema_rule rule = choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent);
   const double persistence = choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.);
   const Extrema_crossing crossing =
-    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap);
+    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_cap_or_sum);
   internal::check_epsilon(epsilon);
   internal::check_diameter_iterations(iterations);
   internal::check_persistence(persistence);
