@@ -608,12 +608,12 @@ inline std::vector<Mesh_arrays::index> maxima_among(const Mesh_arrays& a, const 
 }
 
 /// `Extrema_crossing::epsilon_ball_cap_or_sum`: the persistent maxima of
-/// (fg1 + fg2) / 2 (`sum_persistence_factor` times `persistence`, whatever
-/// the extrema's rule: the sum is constant along a geodesic between the two
-/// ends, and its 1-ring maxima there are rounding) within 2 epsilon of an extremum the
-/// crossing left unpaired: an `e1` that is not a candidate (`paired1[i]` is
-/// 0), or an `e2` that crosses no `e1` (within epsilon or by caps).  By
-/// decreasing sum, ties by index.
+/// (fg1 + fg2) / 2 within 2 epsilon of an extremum the crossing left
+/// unpaired, an `e1` that is not a candidate (`paired1[i]` is 0) or an `e2`
+/// that crosses no `e1` (within epsilon or by caps); by decreasing sum, ties
+/// by index.  Persistence `sum_persistence_factor` times `persistence`
+/// whatever the extrema's rule: the sum is constant along a geodesic between
+/// the two ends, and its 1-ring maxima there are rounding.
 template <class Distance>
 std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
                                                const Distance& dist, const Crossed_extrema& r,
@@ -818,8 +818,6 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
   // sum), and none within epsilon of a point already accepted.
   if(!by_sum.empty()) {
     if(!r.points.empty()) {
-      double radius = 0.;
-      for(double D : r.diameter) radius = std::max(radius, epsilon * D);
       std::vector<double> near;
       dist(r.points, near, radius);
       for(index v : by_sum)
