@@ -11,6 +11,7 @@
 //                           [--variants clean,noise0.2,...] [--faces F]
 //                           [--rules defaults|literal|both] [--compositions]
 //                           [--exact-max-vertices N] [--dump DIR] [--from DIR] [--generate-only]
+//                           [--extrema-crossing cap|sum]
 //
 // `--split`: the seeds (tune: 1000.., test: 5000..); thresholds are chosen on
 // `tune` and the scores reported on `test` (default).  `--seeds`: shapes per
@@ -22,7 +23,9 @@
 // are the package's (persistent extrema crossed within epsilon or by caps, narrowing constrictions, scale-disc
 // Tailor regions, connected parts), `literal` the papers' (1-ring extrema crossed within epsilon,
 // every strong concavity minimum, components of the largest Tailor angle
-// above the threshold, the sweep's regions as they are).
+// above the threshold, the sweep's regions as they are).  `--extrema-crossing
+// sum`: the defaults with `Extrema_crossing::epsilon_ball_cap_or_sum` in
+// place of the crossing by caps (doc/shape_quality.md, "Stubby protrusions").
 //
 // Default run, per shape and variant, one JSON line
 //   {"bench":"shape_quality","rules":...,"family":...,"seed":...,"variant":...,"V":...,"F":...,
@@ -112,6 +115,9 @@ std::vector<K::Point_3> feature_positions(const Mesh& m, const Result& r)
   return p;
 }
 
+/// The crossing of the extrema under the defaults (`--extrema-crossing`).
+RS::Extrema_crossing defaults_crossing = RS::Extrema_crossing::epsilon_ball_or_cap;
+
 Row measure(const T::Shape_instance& s, bool literal)
 {
   namespace P = RS::parameters;
@@ -127,7 +133,7 @@ Row measure(const T::Shape_instance& s, bool literal)
                                                                   .constriction_rule(RS::Constriction_rule::concavity)
                                                                   .connected_parts(false)
                                                                   .merge_parts(false))
-                         : RS::enhanced_topological_skeleton(m);
+                         : RS::enhanced_topological_skeleton(m, P::extrema_crossing(defaults_crossing));
   row.seconds_tierny = seconds_since(t);
   row.tips = T::score_tips(s, feature_positions(m, r));
   std::vector<K::Point_3> detections;
@@ -485,7 +491,15 @@ int main(int argc, char** argv)
     else if(a == "--dump") dump_dir = value();
     else if(a == "--from") from_dir = value();
     else if(a == "--generate-only") generate_only = true;
-    else {
+    else if(a == "--extrema-crossing") {
+      const std::string c = value();
+      if(c != "cap" && c != "sum") {
+        std::fprintf(stderr, "shape_quality_benchmark: --extrema-crossing takes cap or sum, not '%s'\n", c.c_str());
+        return 2;
+      }
+      defaults_crossing =
+        c == "sum" ? RS::Extrema_crossing::epsilon_ball_cap_or_sum : RS::Extrema_crossing::epsilon_ball_or_cap;
+    } else {
       std::fprintf(stderr, "shape_quality_benchmark: unknown argument '%s'\n", a.c_str());
       return 2;
     }

@@ -51,7 +51,7 @@ enum class Extrema_crossing {
   /// Within `epsilon`, or each in the other's cap: the vertices that join the
   /// extremum's component of the superlevel sets (sublevel for a minimum)
   /// before it dies at its saddle, the part of the shape the extremum is the
-  /// extremity of.  On a protrusion whose end is wider than
+  /// extremity of (default).  On a protrusion whose end is wider than
   /// `epsilon` times the diameter (a head, a mantle) the two ends of the
   /// diameter reach it from opposite sides and its extrema of `fg1` and
   /// `fg2` lie on opposite sides of its dome, farther apart than `epsilon`;
@@ -61,7 +61,7 @@ enum class Extrema_crossing {
   /// extremum of the other function crosses still makes a point when a
   /// maximum of the sum `fg1 + fg2` lies within 2 `epsilon` of it (2
   /// `epsilon`: two vertices within `epsilon` of a common one, the paper's
-  /// own bound); the point is that maximum (default).  On a protrusion
+  /// own bound); the point is that maximum.  On a protrusion
   /// shorter than about its width (a teddy's paw, an ear) the two ends'
   /// extrema lie farther apart than `epsilon` with caps too small to hold
   /// each other, and a stub that points at one end is no extremum of that
@@ -69,6 +69,8 @@ enum class Extrema_crossing {
   /// grows, so its end is a maximum of the sum.  The sum's maxima are those
   /// of persistence at least three times `extrema_persistence`
   /// (`internal::sum_persistence_factor`), under either `Extrema_rule`.
+  /// Not the default: its margin against a round body's far side is thin
+  /// (a noisy four-armed star got a fifth point in one build);
   /// doc/shape_quality.md, "Stubby protrusions".
   epsilon_ball_cap_or_sum
 };
@@ -661,7 +663,7 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
                                            double epsilon, int diameter_iterations,
                                            Extrema_rule rule = Extrema_rule::persistent,
                                            double persistence = -1.,
-                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_cap_or_sum)
+                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
@@ -885,7 +887,7 @@ inline void check_diameter_iterations(int iterations)
 /// paper's 1-ring extrema), `extrema_persistence` (the persistence a
 /// persistent extremum needs, in [0, 1], as a fraction of the largest
 /// distance; default 0.2 `epsilon`), `extrema_crossing`
-/// (`Extrema_crossing::epsilon_ball_cap_or_sum`, default, `epsilon_ball_or_cap`,
+/// (`Extrema_crossing::epsilon_ball_or_cap`, default, `epsilon_ball_cap_or_sum`,
 /// or `epsilon_ball`, SPEC 1.2 as resolved), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
@@ -899,7 +901,7 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const Extrema_rule rule = choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent);
   const double persistence = choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.);
   const Extrema_crossing crossing =
-    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_cap_or_sum);
+    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap);
   internal::check_epsilon(epsilon);
   internal::check_diameter_iterations(iterations);
   internal::check_persistence(persistence);
