@@ -9,8 +9,9 @@
 // Usage: segmentation_benchmark [SHARED_DIR [MODEL_ID...]]
 // SHARED_DIR defaults to the CMake cache variable REEB_SKELETON_SHARED_DIR.
 // Output: one JSON line per model and method, then a summary table.  Our
-// method runs three times: with the package's defaults ("tierny"), without
-// the merge of parts ("unmerged", merge_parts(false)) and with the
+// method runs four times: with the package's defaults ("tierny"), without
+// the merge of parts ("unmerged", merge_parts(false)), with the crossing
+// through the sum ("sum", extrema_crossing(epsilon_ball_cap_or_sum)) and with the
 // paper's literal rules ("literal": 1-ring extrema crossed within epsilon, every strong concavity
 // minimum, the sweep's regions as they are).  Part counts are also given
 // against the median count of the humans' segmentations of the model.
