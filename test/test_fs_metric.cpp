@@ -78,7 +78,8 @@ TEST_CASE("the front queue pops in the order of a priority queue, small and larg
       // A front: new values above the last popped one, many pushes while it grows to `peak`.
       const bool grow = reference.size() < peak && (reference.empty() || rnd.uniform() < 0.6);
       if(grow) {
-        const Entry e(floor + rnd.uniform(), RS::Mesh_arrays::index(rnd.uniform() * 50.)); // repeated vertices
+        const double vertex = rnd.uniform() * 50., value = floor + rnd.uniform(); // GCC's former order
+        const Entry e(value, RS::Mesh_arrays::index(vertex));                   // repeated vertices
         q.push(e), reference.push(e);
       } else {
         const Entry a = q.pop(), b = reference.top();

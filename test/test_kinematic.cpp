@@ -345,8 +345,8 @@ TEST_CASE("Kinematic sequences: the warm start gives the cold answer", "[kinemat
     Mesh h = m;
     for(auto v : vertices(h)) {
       const Point p = h.point(v);
-      h.point(v) = Point(p.x() + 1e-11 * (2. * rnd.uniform() - 1.), p.y() + 1e-11 * (2. * rnd.uniform() - 1.),
-                         p.z() + 1e-11 * (2. * rnd.uniform() - 1.));
+      const double dz = 2. * rnd.uniform() - 1., dy = 2. * rnd.uniform() - 1., dx = 2. * rnd.uniform() - 1.;
+      h.point(v) = Point(p.x() + 1e-11 * dx, p.y() + 1e-11 * dy, p.z() + 1e-11 * dz); // z first: GCC's former order
     }
     return h;
   };

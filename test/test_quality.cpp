@@ -190,7 +190,7 @@ TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their 
   // point (doc/shape_quality.md, "Stubby protrusions").  The level reached
   // at this resolution: every point on its own tip, at most one tip missed
   // per mesh, one of the 48 in all; the crossing by caps (the default) finds
-  // two to four per mesh (the meshes differ a little between compilers).
+  // two to four per mesh.
   std::size_t matched = 0, matched_by_caps = 0;
   for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u})
     for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {

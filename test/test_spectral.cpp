@@ -378,8 +378,8 @@ TEST_CASE("Shift-invert eigensolver: a converged warm start gives the cold answe
   RT::Seeded_random rnd(8);
   for(auto v : vertices(held)) {
     const Point p = held.point(v);
-    held.point(v) = Point(p.x() + 1e-11 * (2. * rnd.uniform() - 1.), p.y() + 1e-11 * (2. * rnd.uniform() - 1.),
-                          p.z() + 1e-11 * (2. * rnd.uniform() - 1.));
+    const double dz = 2. * rnd.uniform() - 1., dy = 2. * rnd.uniform() - 1., dx = 2. * rnd.uniform() - 1.;
+    held.point(v) = Point(p.x() + 1e-11 * dx, p.y() + 1e-11 * dy, p.z() + 1e-11 * dz); // z first: GCC's former order
   }
   const RS::Cotangent_laplacian L1 = laplacian(held);
   REQUIRE(L1.stiffness.nonZeros() == L0.stiffness.nonZeros());

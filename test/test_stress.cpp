@@ -55,17 +55,25 @@ Shape random_shape(T::Seeded_random& rnd)
 {
   Shape s;
   switch(rnd.below(4)) {
-    case 0:
-      s = {"sphere", T::geodesic_ellipsoid(1., 0.5 + rnd.uniform(), 0.5 + rnd.uniform(), 6 + rnd.below(6)), 0};
+    case 0: {
+      // Each draw its own statement: a call's arguments are unsequenced
+      // (drawn last to first, GCC's former order).
+      const std::size_t level = 6 + rnd.below(6);
+      const double c = 0.5 + rnd.uniform(), b = 0.5 + rnd.uniform();
+      s = {"sphere", T::geodesic_ellipsoid(1., b, c, level), 0};
       break;
+    }
     case 1: {
       const std::size_t k = 2 + rnd.below(4);
       s = {"star" + std::to_string(k), T::star(k, 32 + rnd.below(8)), 0};
       break;
     }
-    case 2:
-      s = {"torus", T::torus(1., 0.2 + 0.5 * rnd.uniform(), 16 + rnd.below(16), 8 + rnd.below(8)), 1};
+    case 2: {
+      const std::size_t minor = 8 + rnd.below(8), major = 16 + rnd.below(16);
+      const double r = 0.2 + 0.5 * rnd.uniform();
+      s = {"torus", T::torus(1., r, major, minor), 1};
       break;
+    }
     default: {
       const std::size_t g = 2 + rnd.below(2);
       s = {"genus" + std::to_string(g), T::genus_surface(g, 5), long(g)};
@@ -74,8 +82,9 @@ Shape random_shape(T::Seeded_random& rnd)
   }
   using T::operator*; // Matrix_3 is a std::array: no ADL into T
   const double scale = std::pow(10., 4. * rnd.uniform() - 2.);
-  T::apply_affine(s.soup, scale * T::random_rotation(std::uint32_t(rnd.below(1u << 30))),
-                  T::Vector_3(10. * rnd.uniform(), -5. * rnd.uniform(), rnd.uniform()));
+  const double uz = rnd.uniform(), uy = rnd.uniform(), ux = rnd.uniform();
+  const std::uint32_t turn = std::uint32_t(rnd.below(1u << 30));
+  T::apply_affine(s.soup, scale * T::random_rotation(turn), T::Vector_3(10. * ux, -5. * uy, uz));
   return s;
 }
 
@@ -177,7 +186,8 @@ TEST_CASE("stress: random vertex functions and random sources through the graph 
     INFO(s.name << " " << i);
     // A random function: noise, or a random height with noise (ties included).
     std::vector<double> f(num_vertices(m));
-    const T::Vector_3 dir(rnd.uniform() - 0.5, rnd.uniform() - 0.5, rnd.uniform() - 0.5);
+    const double dz = rnd.uniform() - 0.5, dy = rnd.uniform() - 0.5, dx = rnd.uniform() - 0.5; // GCC's former order
+    const T::Vector_3 dir(dx, dy, dz);
     for(auto v : vertices(m)) {
       const T::Point_3& p = m.point(v);
       const double height = (p - CGAL::ORIGIN) * dir;

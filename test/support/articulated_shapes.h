@@ -36,7 +36,9 @@
 // plush (a teddy: round body and head, four stubby limbs, two ears),
 // cup (genus 1), torus (plain, chains of genus 2-3, or with arms),
 // necked_tube (1-3 necks of known radius), tapered_tube (monotone radius, no
-// neck).  Everything is deterministic for a seed (Seeded_random, libm only).
+// neck).  Everything is deterministic for a seed (Seeded_random, libm only),
+// and the same under every compiler: each random number is drawn in its own
+// statement, never two in the arguments of one call (see `chain`).
 
 #ifndef REEB_SKELETON_TESTING_ARTICULATED_SHAPES_H
 #define REEB_SKELETON_TESTING_ARTICULATED_SHAPES_H
@@ -478,6 +480,12 @@ inline Vec perpendicular(const Vec& d)
   return e1;
 }
 
+// The families below draw every random number into a named local before the
+// call that uses it: the order in which a compiler evaluates a call's
+// arguments is unspecified (GCC goes right to left, clang left to right), so
+// draws in two arguments made a seed's shape depend on the compiler.  The
+// locals are drawn in GCC's former order, which keeps the shapes that the
+// figures of doc/shape_quality.md were measured on.
 /// A limb from `start` along the directions `dirs` with segment lengths
 /// `lengths`, joint radii `radii` (dirs.size() + 1 of them).
 inline Limb chain(const Vec& start, const std::vector<Vec>& dirs, const std::vector<double>& lengths,
@@ -577,7 +585,8 @@ inline Shape_model star(std::uint32_t seed, std::size_t arms = 0)
       l = chain(0.15 * d, {d}, {L}, {R0, R1}, 0.5 * R0);
     } else { // bent once
       const Vec axis = perpendicular(d);
-      const Vec d2 = rotate(d, rotate(axis, d, dice.uniform(0, 6.283)), dice.uniform(0.1, 0.45));
+      const double bend = dice.uniform(0.1, 0.45), turn = dice.uniform(0, 6.283);
+      const Vec d2 = rotate(d, rotate(axis, d, turn), bend);
       const double u = dice.uniform(0.5, 0.7);
       l = chain(0.15 * d, {d, d2}, {u * L, (1 - u) * L}, {R0, 0.5 * (R0 + R1), R1}, 0.5 * R0);
     }
@@ -600,8 +609,8 @@ inline Shape_model hand(std::uint32_t seed)
   // forearm
   {
     const double R = dice.uniform(0.32, 0.4);
-    Limb l = chain({0, -0.3, 0}, {{dice.uniform(-0.1, 0.1), -1, 0}}, {H + dice.uniform(0.6, 1.0)},
-                   {R, R * dice.uniform(1.0, 1.15)}, 0.5 * R);
+    const double wrist = R * dice.uniform(1.0, 1.15), length = H + dice.uniform(0.6, 1.0);
+    Limb l = chain({0, -0.3, 0}, {{dice.uniform(-0.1, 0.1), -1, 0}}, {length}, {R, wrist}, 0.5 * R);
     if(dice.chance(0.6)) try_neck(dice, l, H - 0.3 + 0.2, H + 0.4, 0.15, 0.3);
     b.add_limb(l);
   }
@@ -701,8 +710,9 @@ inline Shape_model humanoid(std::uint32_t seed)
   // head on a neck
   {
     const double Rn = dice.uniform(0.13, 0.16), Rhead = dice.uniform(0.22, 0.28);
-    Limb l = chain({0, 0, 0.6 * Hh}, {{0, dice.uniform(-0.1, 0.1), 1}, {0, dice.uniform(-0.2, 0.2), 1}},
-                   {0.4 * Hh + dice.uniform(0.12, 0.22), dice.uniform(0.25, 0.35)}, {Rn, 0.9 * Rn, Rhead}, 0.5 * Rn);
+    const std::vector<double> len = {0.4 * Hh + dice.uniform(0.12, 0.22), dice.uniform(0.25, 0.35)};
+    const std::vector<Vec> dirs = {{0, dice.uniform(-0.1, 0.1), 1}, {0, dice.uniform(-0.2, 0.2), 1}};
+    Limb l = chain({0, 0, 0.6 * Hh}, dirs, len, {Rn, 0.9 * Rn, Rhead}, 0.5 * Rn);
     b.add_limb(l);
   }
   // arms
@@ -728,9 +738,9 @@ inline Shape_model humanoid(std::uint32_t seed)
     const Vec d1 = unit({side * dice.uniform(0.05, 0.25), dice.uniform(-0.1, 0.1), -1});
     const Vec d2 = rotate(d1, {1, 0, 0}, dice.uniform(-0.35, 0.1));
     const Vec foot = unit({0, -1, dice.uniform(-0.2, 0.1)});
-    Limb l = chain({side * 0.5 * W, 0, -0.6 * Hh}, {d1, d2, foot},
-                   {0.4 * Hh + dice.uniform(0.7, 0.9), dice.uniform(0.7, 0.9), dice.uniform(0.22, 0.3)},
-                   {R0, Rk, Ra, Ra * dice.uniform(0.95, 1.1)}, 0.5 * R0);
+    const double Rf = Ra * dice.uniform(0.95, 1.1);
+    const std::vector<double> len = {0.4 * Hh + dice.uniform(0.7, 0.9), dice.uniform(0.7, 0.9), dice.uniform(0.22, 0.3)};
+    Limb l = chain({side * 0.5 * W, 0, -0.6 * Hh}, {d1, d2, foot}, len, {R0, Rk, Ra, Rf}, 0.5 * R0);
     const std::vector<double> js = joint_arc_lengths(l);
     if(dice.chance(0.4)) {
       const double w = dice.uniform(1.0, 1.4) * Rk;
@@ -752,8 +762,9 @@ inline Shape_model octopus(std::uint32_t seed)
   // mantle: a rounded sack above the body
   {
     const double R = dice.uniform(0.55, 0.7);
-    Limb l = chain({0, 0, 0.1}, {unit({0, dice.uniform(-0.5, 0.), 1})}, {dice.uniform(1.2, 1.6)},
-                   {R, R * dice.uniform(0.75, 0.95)}, 0.35);
+    const double top = R * dice.uniform(0.75, 0.95), length = dice.uniform(1.2, 1.6);
+    const Vec up = unit({0, dice.uniform(-0.5, 0.), 1});
+    Limb l = chain({0, 0, 0.1}, {up}, {length}, {R, top}, 0.35);
     b.add_limb(l);
   }
   const double phase = dice.uniform(0, 6.283);
@@ -765,9 +776,9 @@ inline Shape_model octopus(std::uint32_t seed)
     const Vec d2 = rotate(d1, tangent, dice.uniform(-0.5, 0.3));
     const Vec d3 = rotate(d2, tangent, dice.uniform(-0.5, 0.5));
     const double R0 = dice.uniform(0.19, 0.24);
-    Limb l = chain(0.35 * out + Vec{0, 0, -0.3}, {d1, d2, d3},
-                   {dice.uniform(0.9, 1.2), dice.uniform(0.7, 1.0), dice.uniform(0.6, 0.9)},
-                   {R0, 0.72 * R0, 0.52 * R0, dice.uniform(0.4, 0.46) * R0}, 0.3);
+    const double Rtip = dice.uniform(0.4, 0.46) * R0;
+    const std::vector<double> len = {dice.uniform(0.9, 1.2), dice.uniform(0.7, 1.0), dice.uniform(0.6, 0.9)};
+    Limb l = chain(0.35 * out + Vec{0, 0, -0.3}, {d1, d2, d3}, len, {R0, 0.72 * R0, 0.52 * R0, Rtip}, 0.3);
     b.add_limb(l);
   }
   b.set_genus(0);
@@ -794,27 +805,29 @@ inline Shape_model plush(std::uint32_t seed)
   b.add_ellipsoid(head, 0.12);
   // arms at the shoulders and legs at the hips, each a stub of length
   // 0.8-1.6 times its radius beyond the body, its paw as wide as its root
+  // (`stub`: from `root` along `d`, `inside` deep in the body or head, of
+  // radius R at its root; its length beyond is [lo, hi] R, its end radius
+  // [end_lo, end_hi] R, its blend `blend` R)
+  auto stub = [&dice](const Vec& root, const Vec& d, double inside, double R, double lo, double hi, double end_lo,
+                      double end_hi, double blend) {
+    const double end = R * dice.uniform(end_lo, end_hi), length = inside + dice.uniform(lo, hi) * R;
+    return chain(root, {d}, {length}, {R, end}, blend * R);
+  };
   for(int side = -1; side <= 1; side += 2) {
     const double R = dice.uniform(0.15, 0.2);
     const Vec d = unit({double(side), dice.uniform(0.2, 0.8), -dice.uniform(0.2, 0.9)});
-    Limb l = chain({side * 0.5 * ax, 0.1 * ay, 0.45 * az}, {d}, {0.5 * ax + dice.uniform(0.8, 1.6) * R},
-                   {R, R * dice.uniform(0.95, 1.15)}, 0.5 * R);
-    b.add_limb(l);
+    b.add_limb(stub({side * 0.5 * ax, 0.1 * ay, 0.45 * az}, d, 0.5 * ax, R, 0.8, 1.6, 0.95, 1.15, 0.5));
   }
   for(int side = -1; side <= 1; side += 2) {
     const double R = dice.uniform(0.19, 0.26);
     const Vec d = unit({side * dice.uniform(0.1, 0.5), dice.uniform(0.3, 1.0), -dice.uniform(0.3, 1.0)});
-    Limb l = chain({side * 0.45 * ax, 0.1 * ay, -0.55 * az}, {d}, {0.45 * az + dice.uniform(0.8, 1.6) * R},
-                   {R, R * dice.uniform(0.95, 1.15)}, 0.5 * R);
-    b.add_limb(l);
+    b.add_limb(stub({side * 0.45 * ax, 0.1 * ay, -0.55 * az}, d, 0.45 * az, R, 0.8, 1.6, 0.95, 1.15, 0.5));
   }
   // ears on the upper sides of the head
   for(int side = -1; side <= 1; side += 2) {
     const double R = Rh * dice.uniform(0.25, 0.35);
     const Vec d = unit({side * dice.uniform(0.5, 0.9), dice.uniform(-0.2, 0.2), 1});
-    Limb l = chain(head.c + 0.5 * Rh * d, {d}, {0.5 * Rh + dice.uniform(0.6, 1.1) * R}, {R, R * dice.uniform(0.9, 1.1)},
-                   0.4 * R);
-    b.add_limb(l);
+    b.add_limb(stub(head.c + 0.5 * Rh * d, d, 0.5 * Rh, R, 0.6, 1.1, 0.9, 1.1, 0.4));
   }
   b.set_genus(0);
   return b.finish();
@@ -923,7 +936,8 @@ inline Shape_model torus(std::uint32_t seed)
       const Vec out = std::cos(phi) * e1 + std::sin(phi) * e2;
       const Vec d = unit(out + dice.uniform(-0.3, 0.3) * n);
       const double Ra = r * dice.uniform(0.6, 0.85);
-      Limb l = chain(R * out, {d}, {dice.uniform(1.2, 2.2)}, {Ra, Ra * dice.uniform(0.6, 1.)}, 0.5 * Ra);
+      const double Rtip = Ra * dice.uniform(0.6, 1.), length = dice.uniform(1.2, 2.2);
+      Limb l = chain(R * out, {d}, {length}, {Ra, Rtip}, 0.5 * Ra);
       b.add_limb(l);
     }
   }
@@ -1218,8 +1232,9 @@ inline Shape_instance make_variant(const Meshed_model& mm, const Shape_instance&
     Seeded_random rnd(out.truth.seed * 104729u + 17u);
     const double scale = std::exp(std::log(0.2) + (std::log(5.) - std::log(0.2)) * rnd.uniform());
     const Matrix_3 A = scale * random_rotation(out.truth.seed + 1000u);
-    const Vector_3 shift(20. * (rnd.uniform() - 0.5) * scale, 20. * (rnd.uniform() - 0.5) * scale,
-                         20. * (rnd.uniform() - 0.5) * scale);
+    // drawn z first: GCC's former order of the constructor's arguments (see `chain`)
+    const double uz = rnd.uniform(), uy = rnd.uniform(), ux = rnd.uniform();
+    const Vector_3 shift(20. * (ux - 0.5) * scale, 20. * (uy - 0.5) * scale, 20. * (uz - 0.5) * scale);
     apply_affine(out.soup, A, shift);
     auto move = [&](Point_3& p) { p = transform_point(A, shift, p); };
     auto turn = [&](Vector_3& d) {

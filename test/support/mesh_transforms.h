@@ -54,7 +54,9 @@ public:
     const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
     const std::uint64_t limit = max - max % n; // accept [0, limit)
     while(true) {
-      const std::uint64_t x = (std::uint64_t(gen_()) << 32) | std::uint64_t(gen_());
+      // two statements: the operands of | are unsequenced
+      const std::uint64_t high = gen_(), low = gen_();
+      const std::uint64_t x = (high << 32) | low;
       if(x < limit) return x % n;
     }
   }
