@@ -11,8 +11,8 @@
 // Output: one JSON line per model and method, then a summary table.  Our
 // method runs four times: with the package's defaults ("tierny"), without
 // the merge of parts ("unmerged", merge_parts(false)), with the crossing
-// through the sum ("sum", extrema_crossing(epsilon_ball_cap_or_sum)) and with the
-// paper's literal rules ("literal": 1-ring extrema crossed within epsilon, every strong concavity
+// by caps alone ("cap", extrema_crossing(epsilon_ball_or_cap), the default
+// until the crossing through the sum) and with the paper's literal rules ("literal": 1-ring extrema crossed within epsilon, every strong concavity
 // minimum, the sweep's regions as they are).  Part counts are also given
 // against the median count of the humans' segmentations of the model.
 // Nothing here was tuned on these models.
@@ -325,9 +325,10 @@ int main(int argc, char** argv)
     // (a) our method: the part map of the enhanced topological skeleton,
     // with the package's defaults, then with the paper's literal rules.
     // "unmerged": the defaults without the merge of parts (merge_parts(false));
-    // "sum": the defaults with the crossing through the sum of the two
-    // distances (extrema_crossing(epsilon_ball_cap_or_sum)).
-    for(const char* method : {"tierny", "unmerged", "sum", "literal"}) {
+    // "cap": the defaults with the crossing by caps alone
+    // (extrema_crossing(epsilon_ball_or_cap)), without the sum of the two
+    // distances.
+    for(const char* method : {"tierny", "unmerged", "cap", "literal"}) {
       const bool literal = std::string(method) == "literal";
       try {
         namespace P = RS::parameters;
@@ -340,9 +341,9 @@ int main(int argc, char** argv)
                                         .merge_parts(false))
                                : std::string(method) == "unmerged"
                                    ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
-                               : std::string(method) == "sum"
+                               : std::string(method) == "cap"
                                    ? RS::enhanced_topological_skeleton(
-                                       m, P::extrema_crossing(RS::Extrema_crossing::epsilon_ball_cap_or_sum))
+                                       m, P::extrema_crossing(RS::Extrema_crossing::epsilon_ball_or_cap))
                                    : RS::enhanced_topological_skeleton(m);
         const std::pair<double, double> t = watch.seconds();
         Score s = score(m, r.face_node, humans);
@@ -412,13 +413,13 @@ int main(int argc, char** argv)
     print_row(s.model, s.category, s.method, std::to_string(s.segments),
               s.human_median_segments > 0. ? double(s.segments) / s.human_median_segments : std::nan(""), s.cd, s.hd,
               s.ri, s.gce, s.lce, s.seconds, s.cpu_seconds);
-  const std::array<const char*, 6> methods = {"tierny", "unmerged", "sum", "literal", "sdf", "human"};
+  const std::array<const char*, 6> methods = {"tierny", "unmerged", "cap", "literal", "sdf", "human"};
   for(const char* method : methods) print_average(scores, "all", method, false);
   for(const char* method : methods) print_average(scores, "artic.", method, true);
   std::cout << "\n/humans: part count over the median part count of the model's human segmentations (in the "
                "averages: the median of that ratio over the models)\n";
   std::cout << "\nmethods: tierny = enhanced_topological_skeleton() part map (the package's defaults), unmerged = "
-               "the same with merge_parts(false), sum = the same with extrema_crossing(epsilon_ball_cap_or_sum), "
+               "the same with merge_parts(false), cap = the same with extrema_crossing(epsilon_ball_or_cap), "
                "literal = the "
                "same with the paper's rules (extrema_rule literal, extrema_crossing epsilon_ball, constriction_rule "
                "concavity, connected_parts "

@@ -20,12 +20,12 @@
 // them back instead of generating them (same seeds and variants);
 // `--generate-only` stops after generating (and dumping).  `--rules`: the
 // rules the two methods run with (default both, one row each): `defaults`
-// are the package's (persistent extrema crossed within epsilon or by caps, narrowing constrictions, scale-disc
+// are the package's (persistent extrema crossed within epsilon, by caps or through the sum, narrowing constrictions, scale-disc
 // Tailor regions, connected parts), `literal` the papers' (1-ring extrema crossed within epsilon,
 // every strong concavity minimum, components of the largest Tailor angle
 // above the threshold, the sweep's regions as they are).  `--extrema-crossing
-// sum`: the defaults with `Extrema_crossing::epsilon_ball_cap_or_sum` in
-// place of the crossing by caps (doc/shape_quality.md, "Stubby protrusions").
+// cap`: the defaults with `Extrema_crossing::epsilon_ball_or_cap` in place of
+// the crossing through the sum (doc/shape_quality.md, "Stubby protrusions").
 //
 // Default run, per shape and variant, one JSON line
 //   {"bench":"shape_quality","rules":...,"family":...,"seed":...,"variant":...,"V":...,"F":...,
@@ -116,7 +116,7 @@ std::vector<K::Point_3> feature_positions(const Mesh& m, const Result& r)
 }
 
 /// The crossing of the extrema under the defaults (`--extrema-crossing`).
-RS::Extrema_crossing defaults_crossing = RS::Extrema_crossing::epsilon_ball_or_cap;
+RS::Extrema_crossing defaults_crossing = RS::Extrema_crossing::epsilon_ball_cap_or_sum;
 
 Row measure(const T::Shape_instance& s, bool literal)
 {

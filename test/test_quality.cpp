@@ -180,7 +180,7 @@ TEST_CASE("Crossed extrema: a blunt end wider than epsilon (an octopus' mantle) 
     }
 }
 
-TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their points through the sum (by name)",
+TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their points through the sum",
           "[quality][crossing]")
 {
   // Limbs and ears no longer than 1.6 times their radius: the two ends'
@@ -189,8 +189,8 @@ TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their 
   // distance; the maximum of fg1 + fg2 near the unpaired extremum is the
   // point (doc/shape_quality.md, "Stubby protrusions").  The level reached
   // at this resolution: every point on its own tip, at most one tip missed
-  // per mesh, one of the 48 in all; the crossing by caps (the default) finds
-  // two to four per mesh.
+  // per mesh, one of the 48 in all; the crossing by caps alone finds two to
+  // four per mesh.
   std::size_t matched = 0, matched_by_caps = 0;
   for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u})
     for(T::Shape_variant variant : {T::Shape_variant::clean, T::Shape_variant::noise_0_2}) {
@@ -198,17 +198,39 @@ TEST_CASE("Crossed extrema: stubby ends (a plush toy's paws and ears) get their 
       REQUIRE(s.truth.tips.size() == 6);
       const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
       std::vector<Mesh::Vertex_index> sum, cap;
+      RS::crossed_extrema_feature_points(m, std::back_inserter(sum));
       RS::crossed_extrema_feature_points(
-        m, std::back_inserter(sum), RS::parameters::extrema_crossing(RS::Extrema_crossing::epsilon_ball_cap_or_sum));
-      RS::crossed_extrema_feature_points(m, std::back_inserter(cap));
+        m, std::back_inserter(cap), RS::parameters::extrema_crossing(RS::Extrema_crossing::epsilon_ball_or_cap));
       const T::Tip_score t = T::score_tips(s, positions(m, sum)), c = T::score_tips(s, positions(m, cap));
       INFO("plush seed " << seed << " " << T::to_string(variant));
       CHECK(t.matched == t.points);
       CHECK(t.matched >= 5);
+      CHECK(c.matched <= 4);
       matched += t.matched, matched_by_caps += c.matched;
     }
   CHECK(matched >= 47);
   CHECK(4 * matched_by_caps <= 3 * matched);
+}
+
+TEST_CASE("Crossed extrema: a round body's far side is a ridge of the sum, not a stub's end", "[quality][crossing]")
+{
+  // On a sphere d(a, x) + d(b, x) is the same all along the arc between the
+  // far-side extrema of the two distances: the sum's maxima there are bumps
+  // on a ridge, and their hill (down to extrema_persistence below the top)
+  // runs along it, past 2 epsilon.  Four-armed stars on a coarse and a
+  // finer lattice, with the persistence lowered so that the bumps pass the
+  // sum's persistence (without the hill test the four-armed ones get 5 to
+  // 7 points at 0.004-0.008 on the coarse lattice).
+  for(std::size_t k : {3, 4, 5, 6})
+    for(std::size_t resolution : {32, 48})
+      for(double persistence : {0.004, 0.006, 0.008, 0.01}) {
+        const Mesh m = T::soup_to_mesh<Mesh>(T::star(k, resolution));
+        std::vector<Mesh::Vertex_index> points;
+        RS::crossed_extrema_feature_points(m, std::back_inserter(points),
+                                           RS::parameters::extrema_persistence(persistence));
+        INFO(k << " arms, resolution " << resolution << ", persistence " << persistence);
+        CHECK(points.size() == k);
+      }
 }
 
 TEST_CASE("Crossed extrema: the cap of an extremum is its component above the saddle of the union-find",

@@ -58,7 +58,7 @@ struct Options
   std::string function;         // --function: the mapping function, one value per vertex
   // The rules of issue 10 (doc/shape_quality.md); the paper's literal rules on request.
   std::string extrema = "persistent";          // crossed extrema: persistent | literal
-  std::string extrema_crossing = "cap";        // crossed extrema: cap | sum | ball
+  std::string extrema_crossing = "sum";        // crossed extrema: sum | cap | ball
   std::string constriction_rule = "narrowing"; // narrowing | concavity
   std::string region_rule = "discs";           // Tailor regions: discs | components
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
@@ -240,9 +240,9 @@ inline void add_options(CLI::App& app, Options& o)
                  "(every 1-ring extremum, the paper's)")
     ->check(one_of({"persistent", "literal"}))->group(method);
   app.add_option("--extrema-crossing", o.extrema_crossing,
-                 "crossed extrema pair when: cap (within epsilon, or each in the other's cap up to its saddle, "
-                 "default) | sum (as cap, and an unpaired extremum gives the maximum of fg1 + fg2 within 2 "
-                 "epsilon of it) | ball (within epsilon, SPEC 1.2)")
+                 "crossed extrema pair when: sum (as cap, and an unpaired extremum gives the maximum of "
+                 "fg1 + fg2 within 2 epsilon of it whose hill lies within 2 epsilon, default) | cap (within "
+                 "epsilon, or each in the other's cap up to its saddle) | ball (within epsilon, SPEC 1.2)")
     ->check(one_of({"sum", "cap", "ball"}))->group(method);
   app.add_option("--constriction-rule", o.constriction_rule,
                  "narrowing (narrower than both sides, deepest first, default) | concavity (every strong "

@@ -90,7 +90,7 @@ struct Composition
   std::optional<double> threshold;  ///< Tailor (none: default)
   std::size_t cutoff = 10;
   RS::Extrema_rule extrema = RS::Extrema_rule::persistent;               ///< crossed extrema
-  RS::Extrema_crossing crossing = RS::Extrema_crossing::epsilon_ball_or_cap; ///< crossed extrema
+  RS::Extrema_crossing crossing = RS::Extrema_crossing::epsilon_ball_cap_or_sum; ///< crossed extrema
   RS::Constriction_rule constrictions = RS::Constriction_rule::narrowing; ///< refinement
   RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
   bool connected_parts = true;

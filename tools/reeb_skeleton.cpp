@@ -122,8 +122,8 @@ Composition composition_of(const Options& o)
   c.cutoff = o.cutoff;
   c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
   c.crossing = o.extrema_crossing == "ball"  ? RS::Extrema_crossing::epsilon_ball
-               : o.extrema_crossing == "sum" ? RS::Extrema_crossing::epsilon_ball_cap_or_sum
-                                             : RS::Extrema_crossing::epsilon_ball_or_cap;
+               : o.extrema_crossing == "cap" ? RS::Extrema_crossing::epsilon_ball_or_cap
+                                             : RS::Extrema_crossing::epsilon_ball_cap_or_sum;
   c.constrictions =
     o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
   c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;

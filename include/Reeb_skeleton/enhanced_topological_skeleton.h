@@ -46,8 +46,8 @@ namespace Reeb_skeleton {
 ///   \cgalParamNBegin{extrema_persistence} \cgalParamDescription{persistence of a persistent extremum, a fraction
 ///     of the largest distance, in [0, 1]} \cgalParamDefault{0.2 `epsilon`} \cgalParamNEnd
 ///   \cgalParamNBegin{extrema_crossing} \cgalParamDescription{when extrema of the two distances make a feature
-///     point: `Extrema_crossing::epsilon_ball_or_cap`, `epsilon_ball_cap_or_sum` or `epsilon_ball` (SPEC 1.2)}
-///     \cgalParamDefault{`Extrema_crossing::epsilon_ball_or_cap`} \cgalParamNEnd
+///     point: `Extrema_crossing::epsilon_ball_cap_or_sum`, `epsilon_ball_or_cap` or `epsilon_ball` (SPEC 1.2)}
+///     \cgalParamDefault{`Extrema_crossing::epsilon_ball_cap_or_sum`} \cgalParamNEnd
 ///   \cgalParamNBegin{mapping_policy} \cgalParamDescription{a `MappingFunctionPolicy`} \cgalParamDefault{`Feature_point_mapping`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_function_map} \cgalParamDescription{a readable vertex map of `double` swept instead of
 ///     f_m (no feature points are computed); excludes the feature-point, mapping and distance parameters} \cgalParamNEnd
@@ -93,7 +93,7 @@ enhanced_topological_skeleton(const TriangleMesh& tm, const NamedParameters& np 
       choose_parameter(get_parameter(np, internal_np::diameter_iterations), 8),
       choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent),
       choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.),
-      choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap));
+      choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_cap_or_sum));
   };
   return internal::compose_method<Edge_dijkstra_distance>(tm, crossed, Contour_graph(), true, np);
 }

@@ -51,8 +51,9 @@ Extrema_rule kinematic_extrema_rule(const NamedParameters& np)
 
 // The crossing of the extrema by default: within epsilon (SPEC 1.2), the
 // rule this method's sequences and measurements were made with; the crossing
-// by caps (`extrema_crossing`, the other methods' default) and by the sum
-// were measured on geodesic distances only (doc/shape_quality.md).
+// by caps and through the sum (`extrema_crossing`; the sum is the other
+// methods' default) were measured on geodesic distances only
+// (doc/shape_quality.md).
 template <class NamedParameters>
 Extrema_crossing kinematic_extrema_crossing(const NamedParameters& np)
 {

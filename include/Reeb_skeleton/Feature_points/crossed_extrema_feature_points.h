@@ -51,7 +51,7 @@ enum class Extrema_crossing {
   /// Within `epsilon`, or each in the other's cap: the vertices that join the
   /// extremum's component of the superlevel sets (sublevel for a minimum)
   /// before it dies at its saddle, the part of the shape the extremum is the
-  /// extremity of (default).  On a protrusion whose end is wider than
+  /// extremity of.  On a protrusion whose end is wider than
   /// `epsilon` times the diameter (a head, a mantle) the two ends of the
   /// diameter reach it from opposite sides and its extrema of `fg1` and
   /// `fg2` lie on opposite sides of its dome, farther apart than `epsilon`;
@@ -61,17 +61,18 @@ enum class Extrema_crossing {
   /// extremum of the other function crosses still makes a point when a
   /// maximum of the sum `fg1 + fg2` lies within 2 `epsilon` of it (2
   /// `epsilon`: two vertices within `epsilon` of a common one, the paper's
-  /// own bound); the point is that maximum.  On a protrusion
+  /// own bound); the point is that maximum (default).  On a protrusion
   /// shorter than about its width (a teddy's paw, an ear) the two ends'
   /// extrema lie farther apart than `epsilon` with caps too small to hold
   /// each other, and a stub that points at one end is no extremum of that
   /// end's distance at all; but walking out along the stub the sum still
   /// grows, so its end is a maximum of the sum.  The sum's maxima are those
   /// of persistence at least three times `extrema_persistence`
-  /// (`internal::sum_persistence_factor`), under either `Extrema_rule`.
-  /// Not the default: its margin against a round body's far side is thin
-  /// (a noisy four-armed star got a fifth point in one build);
-  /// doc/shape_quality.md, "Stubby protrusions".
+  /// (`internal::sum_persistence_factor`), under either `Extrema_rule`,
+  /// whose hill (the vertices joined to the maximum above the level
+  /// `extrema_persistence` below it) lies within 2 `epsilon` of it: the end
+  /// of a stub, not a bump on the ridge that the sum makes on a round
+  /// body's far side (doc/shape_quality.md, "Stubby protrusions").
   epsilon_ball_cap_or_sum
 };
 
@@ -557,12 +558,12 @@ private:
   index flood_ = -1;
 };
 
-/// The extrema `e1` of fg1 (not yet candidates: `crossed[i]` is 0) that an
-/// extremum `e2` of fg2 lies in the cap of, while e1 lies in e2's cap
-/// (`Extrema_crossing::epsilon_ball_or_cap`): both are extremities of the
-/// same part of the shape.  The caps are flooded only from the extrema left
-/// over by the epsilon test.
-inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, const std::vector<double>& fg1,
+/// The positions i in `e1` of the extrema of fg1 (not yet candidates:
+/// `crossed[i]` is 0) that an extremum `e2` of fg2 lies in the cap of, while
+/// e1[i] lies in e2's cap (`Extrema_crossing::epsilon_ball_or_cap`): both are
+/// extremities of the same part of the shape.  The caps are flooded only from
+/// the extrema left over by the epsilon test.
+inline std::vector<std::size_t> crossed_by_caps(const Mesh_arrays& a, const std::vector<double>& fg1,
                                                        const std::vector<double>& fg2,
                                                        const std::vector<Mesh_arrays::index>& e1,
                                                        const std::vector<Mesh_arrays::index>& e2,
@@ -577,7 +578,7 @@ inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, con
   // be asked for by several e1: each is flooded once.
   std::vector<std::vector<index> > cap2(e2.size());
   std::vector<char> flooded2(e2.size(), 0);
-  std::vector<index> out;
+  std::vector<std::size_t> out;
   for(std::size_t i = 0; i < e1.size(); ++i) {
     if(crossed[i]) continue;
     const std::vector<index> cap1 = caps1.cap(e1[i]);
@@ -589,7 +590,7 @@ inline std::vector<Mesh_arrays::index> crossed_by_caps(const Mesh_arrays& a, con
       both = std::find(cap2[std::size_t(k)].begin(), cap2[std::size_t(k)].end(), e1[i]) != cap2[std::size_t(k)].end();
       if(both) break;
     }
-    if(both) out.push_back(e1[i]);
+    if(both) out.push_back(i);
   }
   return out;
 }
@@ -609,32 +610,65 @@ inline std::vector<Mesh_arrays::index> maxima_among(const Mesh_arrays& a, const 
   return out;
 }
 
+/// Whether the hill of `f` at its maximum `v`, the component of {f >= f(v) -
+/// depth} that holds v, lies within `limit` of v (`to_v`: the distances from
+/// v, bounded at `limit` or beyond).  The flood stops at the first vertex
+/// outside: O(hill).  `mark` is all 0 on entry and on return.
+inline bool hill_within(const Mesh_arrays& a, const std::vector<double>& f, Mesh_arrays::index v, double depth,
+                        const std::vector<double>& to_v, double limit, std::vector<char>& mark)
+{
+  typedef Mesh_arrays::index index;
+  const double floor = f[std::size_t(v)] - depth;
+  std::vector<index> stack(1, v), seen(1, v);
+  mark[std::size_t(v)] = 1;
+  bool inside = true;
+  while(inside && !stack.empty()) {
+    const index x = stack.back();
+    stack.pop_back();
+    inside = to_v[std::size_t(x)] < limit;
+    for(const index* h = a.out_halfedges_begin(x); inside && h != a.out_halfedges_end(x); ++h) {
+      const index y = a.target[*h];
+      if(a.is_virtual(y) || mark[std::size_t(y)] || !(f[std::size_t(y)] >= floor)) continue;
+      mark[std::size_t(y)] = 1;
+      seen.push_back(y);
+      stack.push_back(y);
+    }
+  }
+  for(index x : seen) mark[std::size_t(x)] = 0;
+  return inside;
+}
+
 /// `Extrema_crossing::epsilon_ball_cap_or_sum`: the persistent maxima of
 /// (fg1 + fg2) / 2 within 2 epsilon of an extremum the crossing left
 /// unpaired, an `e1` that is not a candidate (`paired1[i]` is 0) or an `e2`
 /// that crosses no `e1` (within epsilon or by caps); by decreasing sum, ties
 /// by index.  Persistence `sum_persistence_factor` times `persistence`
 /// whatever the extrema's rule: the sum is constant along a geodesic between
-/// the two ends, and its 1-ring maxima there are rounding.
+/// the two ends, and its 1-ring maxima there are rounding.  And a maximum is
+/// kept only when its hill down to `persistence` below it lies within 2
+/// epsilon of it (`hill_within`): on a round body the sum is nearly constant
+/// along the arc between the far-side extrema of the two distances (on a
+/// sphere exactly: d(a, x) + d(b, x) is the same all along it), so the
+/// maxima it has there are bumps on a ridge whose hill is the ridge, where
+/// at the end of a stub the hill is the stub's end.  `radius` bounds the
+/// queries: the largest epsilon times a component's diameter.
 template <class Distance>
 std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::vector<Mesh_arrays::index>& comp,
                                                const Distance& dist, const Crossed_extrema& r,
                                                const std::vector<Mesh_arrays::index>& e1,
                                                const std::vector<Mesh_arrays::index>& e2,
-                                               const std::vector<char>& paired1, double epsilon, double persistence)
+                                               const std::vector<char>& paired1, double epsilon, double radius,
+                                               double persistence)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
-  double radius = 0.;
-  for(double D : r.diameter) radius = std::max(radius, epsilon * D);
   // The e2 that cross an e1, seen from the e2 side.
   std::vector<double> to_e1;
   dist(e1, to_e1, radius);
   std::vector<char> paired2(e2.size(), 0);
   for(std::size_t k = 0; k < e2.size(); ++k)
     paired2[k] = to_e1[std::size_t(e2[k])] < epsilon * r.diameter[std::size_t(comp[std::size_t(e2[k])])];
-  for(index v : crossed_by_caps(a, r.fg2, r.fg1, e2, e1, paired2))
-    paired2[std::size_t(std::find(e2.begin(), e2.end(), v) - e2.begin())] = 1;
+  for(std::size_t k : crossed_by_caps(a, r.fg2, r.fg1, e2, e1, paired2)) paired2[k] = 1;
   std::vector<index> unpaired;
   for(std::size_t i = 0; i < e1.size(); ++i)
     if(!paired1[i]) unpaired.push_back(e1[i]);
@@ -648,8 +682,15 @@ std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::
   std::vector<double> to_unpaired;
   dist(unpaired, to_unpaired, 2. * radius);
   std::vector<index> out;
-  for(index v : tops)
-    if(to_unpaired[std::size_t(v)] < 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])]) out.push_back(v);
+  std::vector<char> mark;
+  std::vector<double> to_v;
+  for(index v : tops) {
+    const double limit = 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])];
+    if(!(to_unpaired[std::size_t(v)] < limit)) continue;
+    mark.resize(std::size_t(n), 0);
+    dist(std::vector<index>(1, v), to_v, limit);
+    if(hill_within(a, sum, v, persistence, to_v, limit, mark)) out.push_back(v);
+  }
   std::sort(out.begin(), out.end(), [&](index x, index y) {
     return sum[std::size_t(x)] != sum[std::size_t(y)] ? sum[std::size_t(x)] > sum[std::size_t(y)] : x < y;
   });
@@ -663,7 +704,7 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
                                            double epsilon, int diameter_iterations,
                                            Extrema_rule rule = Extrema_rule::persistent,
                                            double persistence = -1.,
-                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
+                                           Extrema_crossing crossing = Extrema_crossing::epsilon_ball_cap_or_sum)
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
@@ -765,13 +806,10 @@ Crossed_extrema crossed_extrema_on_indices(const Mesh_arrays& a, const std::vect
     if(to_e2[e1[i]] < epsilon * r.diameter[comp[e1[i]]]) candidates.push_back(e1[i]), crossed[i] = 1;
   std::vector<index> by_sum;
   if(crossing != Extrema_crossing::epsilon_ball) {
-    const std::vector<index> more = crossed_by_caps(a, r.fg1, r.fg2, e1, e2, crossed);
-    candidates.insert(candidates.end(), more.begin(), more.end());
-    if(crossing == Extrema_crossing::epsilon_ball_cap_or_sum) {
-      std::vector<char> paired = crossed;
-      for(index v : more) paired[std::size_t(std::find(e1.begin(), e1.end(), v) - e1.begin())] = 1;
-      by_sum = crossed_by_sum(a, comp, dist, r, e1, e2, paired, epsilon, persistence);
-    }
+    std::vector<char> paired = crossed;
+    for(std::size_t i : crossed_by_caps(a, r.fg1, r.fg2, e1, e2, crossed)) candidates.push_back(e1[i]), paired[i] = 1;
+    if(crossing == Extrema_crossing::epsilon_ball_cap_or_sum)
+      by_sum = crossed_by_sum(a, comp, dist, r, e1, e2, paired, epsilon, radius, persistence);
   }
 
   // 3. Greedy acceptance by decreasing fg2, ties by index (SPEC resolution):
@@ -887,7 +925,7 @@ inline void check_diameter_iterations(int iterations)
 /// paper's 1-ring extrema), `extrema_persistence` (the persistence a
 /// persistent extremum needs, in [0, 1], as a fraction of the largest
 /// distance; default 0.2 `epsilon`), `extrema_crossing`
-/// (`Extrema_crossing::epsilon_ball_or_cap`, default, `epsilon_ball_cap_or_sum`,
+/// (`Extrema_crossing::epsilon_ball_cap_or_sum`, default, `epsilon_ball_or_cap`,
 /// or `epsilon_ball`, SPEC 1.2 as resolved), `vertex_point_map`.
 template <class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
@@ -901,7 +939,7 @@ OutputIterator crossed_extrema_feature_points(const TriangleMesh& tm, OutputIter
   const Extrema_rule rule = choose_parameter(get_parameter(np, internal_np::extrema_rule), Extrema_rule::persistent);
   const double persistence = choose_parameter(get_parameter(np, internal_np::extrema_persistence), -1.);
   const Extrema_crossing crossing =
-    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_or_cap);
+    choose_parameter(get_parameter(np, internal_np::extrema_crossing), Extrema_crossing::epsilon_ball_cap_or_sum);
   internal::check_epsilon(epsilon);
   internal::check_diameter_iterations(iterations);
   internal::check_persistence(persistence);

@@ -40,7 +40,7 @@ class Crossed_extrema_features
 public:
   explicit Crossed_extrema_features(double epsilon = 0.05, int diameter_iterations = 8,
                                     Extrema_rule rule = Extrema_rule::persistent, double persistence = -1.,
-                                    Extrema_crossing crossing = Extrema_crossing::epsilon_ball_or_cap)
+                                    Extrema_crossing crossing = Extrema_crossing::epsilon_ball_cap_or_sum)
     : epsilon_(epsilon), iterations_(diameter_iterations), rule_(rule), persistence_(persistence), crossing_(crossing)
   {
     internal::check_epsilon(epsilon);
