@@ -170,18 +170,22 @@ TEST_CASE("cycles of the ring expansion graph equal the genus", "[affine][topolo
     INFO("genus " << sh.second);
     const auto r = RS::affine_invariant_skeleton(m);
     CHECK(RS::number_of_independent_cycles(r.skeleton) == sh.second);
-    if(sh.second < 3) {
-      // Tori of revolution (and the double torus) have no end that is a cap
-      // at the Tailor radii: one root starts the rings.
-      CHECK(shape_of(m, r).count(RS::Node_kind::root) == 1);
-    } else {
-      // The chain of three tori is long (x) against its width: at the
-      // largest radius (0.18 of the reference length) each of its two ends
-      // is a cap, and the rings start there, one end each.
-      REQUIRE(r.feature_points.size() == 2);
+    // Tori of revolution, the double torus and the chain of three tori have
+    // no end that is a cap at the Tailor radii, the angles read from the
+    // centroid of the sphere's curves: one root starts the rings.
+    CHECK(shape_of(m, r).count(RS::Node_kind::root) == 1);
+    CHECK(r.feature_points.empty());
+    if(sh.second == 3) {
+      // Read from their length (the paper's measure), the chain of three
+      // tori, long (x) against its width, has a cap at each end at the
+      // largest radius (0.18 of the reference length): there the sphere
+      // cuts the end's tube in two short circles.  The rings start there.
+      const auto l = RS::affine_invariant_skeleton(m, RS::parameters::tailor_measure(RS::Tailor_measure::length));
+      CHECK(RS::number_of_independent_cycles(l.skeleton) == sh.second);
+      REQUIRE(l.feature_points.size() == 2);
       const auto box = CGAL::Polygon_mesh_processing::bbox(m);
       int low = 0, high = 0;
-      for(Vertex v : r.feature_points) {
+      for(Vertex v : l.feature_points) {
         const double x = (m.point(v).x() - box.xmin()) / (box.xmax() - box.xmin());
         low += x < 0.1, high += x > 0.9;
       }

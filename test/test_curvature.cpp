@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <vector>
 
@@ -236,6 +237,55 @@ TEST_CASE("Tailor angle on a unit sphere is pi/2 + asin(R/2)", "[curvature][tail
       CHECK(s[r].ratio == Approx(std::sqrt(1. - radii[r] * radii[r] / 4.)).epsilon(1e-3));
     }
   }
+}
+
+TEST_CASE("Tailor measures: the centroid agrees with the length on spheres and cones and resists noise",
+          "[curvature][tailor]")
+{
+  // Both read sin(alpha) from a circle on S(p, R): its length is 2 pi R
+  // sin(alpha), its centre lies R cos(alpha) from p.  Noise along the
+  // normals makes the curve wiggle: longer, its centroid about as before.
+  const std::array<double, 3> radii = {{0.2, 0.3, 0.5}};
+  const auto centroid = RS::parameters::reference_length(1.).tailor_radii(radii).tailor_measure(
+    RS::Tailor_measure::centroid);
+  const auto length = RS::parameters::reference_length(1.).tailor_radii(radii);
+  Mesh sphere = mesh(S::icosphere(5));
+  const RS::Tailor_curvature<Mesh> ts(sphere, centroid), tl(sphere, length);
+  for(int v = 0; v < int(num_vertices(sphere)); v += 997) {
+    const std::vector<RS::Tailor_sample> c = ts.samples_at(v), l = tl.samples_at(v);
+    for(std::size_t r = 0; r < radii.size(); ++r) {
+      const double excess = std::asin(radii[r] / 2.);
+      CHECK(std::abs(c[r].angle - pi / 2. - excess) < 0.01 * excess);
+      CHECK(c[r].angle == Approx(l[r].angle).margin(0.002));
+    }
+  }
+  for(double alpha : {pi / 4., pi / 6.}) {
+    Mesh cone = mesh(S::cone(alpha, 1., 40, 64));
+    for(const RS::Tailor_sample& x :
+        RS::Tailor_curvature<Mesh>(cone, RS::parameters::tailor_measure(RS::Tailor_measure::centroid)).samples_at(0))
+      CHECK(std::abs(x.angle - (pi - alpha)) < 0.005 * pi);
+  }
+  // The sphere with normal noise of 2 % of its radius (its edges are 3 %):
+  // the length's angles fall towards pi / 2, the centroid's stay.
+  Mesh noisy = sphere;
+  std::uint32_t state = 12345u;
+  for(auto v : vertices(noisy)) {
+    state = state * 1664525u + 1013904223u;
+    const double u = double(state >> 8) / double(1u << 24) - 0.5; // uniform in [-0.5, 0.5)
+    const K::Point_3 p = noisy.point(v);
+    const double f = 1. + 0.04 * u;
+    noisy.point(v) = K::Point_3(f * p.x(), f * p.y(), f * p.z());
+  }
+  const RS::Tailor_curvature<Mesh> nc(noisy, centroid), nl(noisy, length);
+  double error_c = 0., error_l = 0.;
+  for(int v = 0; v < int(num_vertices(noisy)); v += 97) {
+    const std::vector<RS::Tailor_sample> c = nc.samples_at(v), l = nl.samples_at(v);
+    for(std::size_t r = 0; r < radii.size(); ++r) {
+      const double exact = pi / 2. + std::asin(radii[r] / 2.);
+      error_c += std::abs(c[r].angle - exact), error_l += std::abs(l[r].angle - exact);
+    }
+  }
+  CHECK(error_c < 0.5 * error_l);
 }
 
 TEST_CASE("Tailor special cases: ball larger than the shape, several curves", "[curvature][tailor]")

@@ -386,24 +386,36 @@ TEST_CASE("Tailor regions at the shape's scale: a star with k arms gives k regio
 TEST_CASE("Tailor regions at the shape's scale: a plush toy's stubby ends give one region and one leaf each",
           "[quality][tailor]")
 {
-  // Limbs and ears no longer than 1.6 times their radius: the crossed
-  // extrema miss most of them (doc/shape_quality.md, "Stubby protrusions"),
-  // the scale-disc caps do not.  The level reached at this resolution: every
-  // point on its own tip, at most one tip missed per toy, one in all.
-  std::size_t matched = 0;
-  for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u}) {
-    const T::Shape_instance& s = instance("plush", seed, T::Shape_variant::clean);
-    REQUIRE(s.truth.tips.size() == 6);
-    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
-    const auto r = RS::affine_invariant_skeleton(m);
-    INFO("plush " << seed);
-    const T::Tip_score tips = T::score_tips(s, positions(m, r.feature_points));
-    CHECK(tips.matched == r.feature_points.size());
-    CHECK(tips.matched >= 5);
-    CHECK(RS::leaves(r.skeleton).size() == r.feature_points.size());
-    matched += tips.matched;
-  }
+  // Limbs and ears no longer than 1.6 times their radius: the scale-disc
+  // caps find them, under noise too, because the angle is read from the
+  // centroid of the sphere's curves; from their length (the paper's
+  // measure) noise lengthens the curves and flattens the angles, and caps
+  // are lost at 0.5 % (doc/curvature_policies.md).  The level reached at
+  // this resolution: every point on its own tip, at most one tip missed per
+  // toy; with the length measure at 0.5 %, two or more fewer in all.
+  std::size_t matched = 0, noisy_matched = 0, noisy_by_length = 0;
+  for(std::uint32_t seed : {9000u, 9001u, 9002u, 9003u})
+    for(T::Shape_variant variant :
+        {T::Shape_variant::clean, T::Shape_variant::noise_0_2, T::Shape_variant::noise_0_5}) {
+      const T::Shape_instance& s = instance("plush", seed, variant);
+      REQUIRE(s.truth.tips.size() == 6);
+      const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+      const auto r = RS::affine_invariant_skeleton(m);
+      INFO("plush " << seed << " " << T::to_string(variant));
+      const T::Tip_score tips = T::score_tips(s, positions(m, r.feature_points));
+      CHECK(tips.matched == r.feature_points.size());
+      CHECK(tips.matched >= 5);
+      CHECK(RS::leaves(r.skeleton).size() == r.feature_points.size());
+      if(variant == T::Shape_variant::clean) matched += tips.matched;
+      if(variant == T::Shape_variant::noise_0_5) {
+        noisy_matched += tips.matched;
+        const auto l = RS::affine_invariant_skeleton(m, RS::parameters::tailor_measure(RS::Tailor_measure::length));
+        noisy_by_length += T::score_tips(s, positions(m, l.feature_points)).matched;
+      }
+    }
   CHECK(matched >= 23);
+  CHECK(noisy_matched >= 22);
+  CHECK(noisy_by_length + 2 <= noisy_matched);
 }
 
 TEST_CASE("Invariance: similarity and mesh type leave the answers unchanged", "[quality][invariance]")

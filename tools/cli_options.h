@@ -61,6 +61,7 @@ struct Options
   std::string extrema_crossing = "sum";        // crossed extrema: sum | cap | ball
   std::string constriction_rule = "narrowing"; // narrowing | concavity
   std::string region_rule = "discs";           // Tailor regions: discs | components
+  std::string tailor_measure;                  // Tailor angles: centroid | length (empty: the region rule's)
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
   bool merge_parts = true;                     // --merge-parts / --no-merge-parts
   double minimum_part_area = 0.05;             // --minimum-part-area
@@ -252,6 +253,10 @@ inline void add_options(CLI::App& app, Options& o)
                  "tailor: discs (high-curvature caps per radius, united, default) | components (of the largest "
                  "angle above the threshold, the paper's)")
     ->check(one_of({"discs", "components"}))->group(method);
+  app.add_option("--tailor-measure", o.tailor_measure,
+                 "tailor: the angle from the sphere's curves by their centroid (robust to noise; default with "
+                 "discs) | length (the paper's; default with components)")
+    ->check(one_of({"centroid", "length"}))->group(method);
   app.add_flag_callback("--connected-parts", [&o] { o.connected_parts = true; },
                         "every part one edge-connected set of faces (default)")->group(method);
   app.add_flag_callback("--no-connected-parts", [&o] { o.connected_parts = false; },

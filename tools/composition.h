@@ -93,6 +93,7 @@ struct Composition
   RS::Extrema_crossing crossing = RS::Extrema_crossing::epsilon_ball_cap_or_sum; ///< crossed extrema
   RS::Constriction_rule constrictions = RS::Constriction_rule::narrowing; ///< refinement
   RS::Feature_region_rule regions = RS::Feature_region_rule::scale_discs; ///< Tailor
+  std::optional<RS::Tailor_measure> measure; ///< Tailor (none: the region rule's)
   bool connected_parts = true;
   bool merge_parts = true;                              ///< merge_parts.h
   double minimum_part_area = 0.05;
@@ -131,7 +132,7 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
 {
   const Composition r = c.resolved();
   auto with_features = [&](auto&& k) {
-    if(r.features == "tailor") return k(RS::Curvature_region_features<>(r.radii, r.threshold, r.regions));
+    if(r.features == "tailor") return k(RS::Curvature_region_features<>(r.radii, r.threshold, r.regions, r.measure));
     if(r.features == "crossed") return k(RS::Crossed_extrema_features(r.epsilon, 8, r.extrema, -1., r.crossing));
     throw std::invalid_argument("unknown feature-point policy '" + r.features + "'");
   };

@@ -127,6 +127,8 @@ Composition composition_of(const Options& o)
   c.constrictions =
     o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
   c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
+  if(!o.tailor_measure.empty())
+    c.measure = o.tailor_measure == "length" ? RS::Tailor_measure::length : RS::Tailor_measure::centroid;
   c.connected_parts = o.connected_parts;
   c.merge_parts = o.merge_parts, c.minimum_part_area = o.minimum_part_area;
   c.merge_rule = o.merge_rule == "events" ? RS::Merge_rule::events : RS::Merge_rule::branches;
@@ -158,6 +160,7 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
     note("--radii", "features " + c.features + " do not use them (tailor does)");
     note("--threshold", "features " + c.features + " do not use it (tailor does)");
     note("--region-rule", "features " + c.features + " do not use it (tailor does)");
+    note("--tailor-measure", "features " + c.features + " do not use it (tailor does)");
   }
   if(c.distance != "fs") note("--fs-weight", "distance " + c.distance + " does not use it (fs does)");
   if(c.distance != "diffusion") note("--eigenpairs", "distance " + c.distance + " does not use them (diffusion does)");

@@ -115,6 +115,8 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
                                                                                    : "sum"},
     {"constriction_rule", c.constrictions == RS::Constriction_rule::concavity ? "concavity" : "narrowing"},
     {"region_rule", c.regions == RS::Feature_region_rule::components ? "components" : "discs"},
+    {"tailor_measure", RS::Curvature_region_features<>({}, std::nullopt, c.regions, c.measure).measure() ==
+                           RS::Tailor_measure::centroid ? "centroid" : "length"},
     {"connected_parts", c.connected_parts},
     {"merge_parts", c.merge_parts},
     {"minimum_part_area", c.minimum_part_area},

@@ -94,8 +94,11 @@ make_fixed_feature_points(const VertexRange& points)
 ///     `Tailor_curvature::default_radii()` {0.01, 0.02, 0.04} with `components`} \cgalParamNEnd
 ///   \cgalParamNBegin{curvature_threshold} \cgalParamDescription{a vertex is of high curvature when its Tailor
 ///     angle exceeds it at one radius at least} \cgalParamDefault{0.75 pi} \cgalParamNEnd
+///   \cgalParamNBegin{tailor_measure} \cgalParamDescription{how the Tailor angle is read from the sphere's curves,
+///     a `Tailor_measure`: from their centroid (robust to noise) or their length (the paper's)}
+///     \cgalParamDefault{`Tailor_measure::centroid` with `scale_discs`, `length` with `components`} \cgalParamNEnd
 ///   \cgalParamNBegin{feature_point_policy} \cgalParamDescription{a `FeaturePointPolicy` instead of the curvature
-///     regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`); excludes the three above} \cgalParamNEnd
+///     regions (e.g. `Crossed_extrema_features`, `Fixed_feature_points`); excludes the four above} \cgalParamNEnd
 ///   \cgalParamNBegin{distance_policy} \cgalParamDescription{a `VertexDistancePolicy` bound to `tm`; it orders
 ///     the expansion} \cgalParamDefault{`Ring_distance<TriangleMesh>`} \cgalParamNEnd
 ///   \cgalParamNBegin{graph_builder} \cgalParamDescription{a `GraphBuilderPolicy` (`Contour_graph()` gives Tierny's
@@ -125,6 +128,8 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
                                "give the threshold to the feature-point policy");
   REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, feature_region_rule_t,
                                "give the region rule to the feature-point policy");
+  REEB_SKELETON_REJECT_IGNORED(NamedParameters, feature_point_policy_t, tailor_measure_t,
+                               "give the Tailor measure to the feature-point policy");
   static_assert(!internal::has_parameter<NamedParameters, internal_np::epsilon_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::diameter_iterations_t>() &&
                   !internal::has_parameter<NamedParameters, internal_np::extrema_rule_t>() &&
@@ -145,10 +150,14 @@ affine_invariant_skeleton(const TriangleMesh& tm, const NamedParameters& np = pa
       if(!std::isfinite(*threshold))
         throw Bad_input(Input_problem::invalid_parameter, "curvature_threshold must be finite");
     }
+    std::optional<Tailor_measure> measure; // none: the rule's
+    auto m = parameters::get_parameter(np, internal_np::tailor_measure);
+    if constexpr(!std::is_same<decltype(m), CGAL::internal_np::Param_not_found>::value) measure = Tailor_measure(m);
     return Curvature_region_features<>(
       radii, threshold,
       parameters::choose_parameter(parameters::get_parameter(np, internal_np::feature_region_rule),
-                                   Feature_region_rule::scale_discs));
+                                   Feature_region_rule::scale_discs),
+      measure);
   };
   // Parts are merged by vertex and edge counts: areas and lengths change
   // under an affine map, and the merges with them (test_affine_invariant).

@@ -51,6 +51,25 @@ enum Tailor_flag : unsigned char {
   tailor_longer_than_circle = 8
 };
 
+/// \ingroup PkgReebSkeletonCurvature
+/// How `Tailor_curvature` reads the angle theta from the curves where the
+/// sphere of radius R about p cuts the surface (named parameter
+/// `tailor_measure`, program option `--tailor-measure`).  The two agree on a
+/// cone and on a sphere; they differ under noise (doc/curvature_policies.md).
+enum class Tailor_measure {
+  /// From the total length L of the curves: L = 2 pi R sin(theta) (SPEC,
+  /// Mortara and Patane's measure; the default of `Tailor_curvature`).  Noise
+  /// makes a curve wiggle and lengthens it (by 5-10 % at a normal noise of
+  /// 0.2 % of the diagonal), which pulls every angle towards pi / 2.
+  length,
+  /// From the distance g between p and the centroid of the curves (their
+  /// points weighted by length): g = R |cos(theta)|.  The wiggles of noise
+  /// average out in the centroid.  Open curves (a boundary in the ball) are
+  /// measured by `length`, extrapolated.  `sin(theta)` is then never above 1,
+  /// so the flag `tailor_longer_than_circle` is never set.
+  centroid
+};
+
 /// The Tailor measure at one vertex for one radius.
 struct Tailor_sample
 {
@@ -70,6 +89,7 @@ class Tailor_engine
   struct Arc
   {
     double length, height; // length, and integral of the height over the tangent plane at p
+    Vec3 moment;           // integral of (x - p) over the arc
     Vec3 start, end, centre, bisector;
     double radius;
     int label[2];          // crossing ids 2 * edge + k of its end points
@@ -97,6 +117,8 @@ public:
   /// `tailor_several_curves`); the angle does not need them, and they cost
   /// about a tenth of the time.
   void count_curves(bool b) { count_curves_ = b; }
+  /// How the angle is read from the curves (`Tailor_measure`).
+  void measure(Tailor_measure m) { measure_ = m; }
 
   /// Fills `out[k]` for vertex `p` and the absolute radius `radii[k]`.
   /// The components are nested (D(R) grows with R), so the radii are taken
@@ -223,7 +245,8 @@ private:
     arc.length = rho * delta;
     // Integral of (x - p).n over the arc: rho^2 [sin(delta) u + (1 - cos(delta)) (nf x u)], u = rs / rho.
     const double rho2 = rho * rho, sin_d = sn / rho2, cos_d = cs / rho2;
-    arc.height = arc.length * dot(c0 - p_, n_) + rho * (sin_d * dot(rs, n_) + (1. - cos_d) * dot(cross(nf, rs), n_));
+    arc.moment = arc.length * (c0 - p_) + rho * (sin_d * rs + (1. - cos_d) * cross(nf, rs));
+    arc.height = dot(arc.moment, n_);
     // The middle of the arc, only needed for open curves: kept unnormalised.
     arc.bisector = rs + re;
     if(dot(arc.bisector, arc.bisector) < 1e-12 * rho2) arc.bisector = cross(nf, rs);
@@ -323,11 +346,22 @@ private:
     }
     if(count_curves_) count(s);
     double length = 0., height = 0.;
+    Vec3 moment{{0., 0., 0.}};
     bool open = false;
     for(const Arc& arc : arcs_) {
       length += arc.length;
       height += arc.height;
+      moment = moment + arc.moment;
       open = open || arc.open;
+    }
+    if(measure_ == Tailor_measure::centroid && !open) {
+      // The curve's centroid lies R cos(alpha) from p on a cone of half-angle
+      // alpha (and on a sphere), where its length gives 2 pi R sin(alpha).
+      const double g = std::sqrt(dot(moment, moment)) / length;
+      s.ratio = std::sqrt(std::max(0., 1. - (g / R) * (g / R)));
+      const double a = std::asin(std::min(1., s.ratio));
+      s.angle = height < 0. ? pi - a : a;
+      return s;
     }
     if(open) {
       // Extrapolate to a full turn: the arcs sweep phi around the normal at p
@@ -376,6 +410,7 @@ private:
   std::vector<std::size_t> order_;
   std::vector<Arc> arcs_;
   bool count_curves_ = true, isolated_ = false;
+  Tailor_measure measure_ = Tailor_measure::length;
   Vec3 p_, n_;
 };
 
@@ -566,7 +601,8 @@ inline void check_tailor_radii(const std::vector<double>& radii, double referenc
 /// relative radii, e.g. `std::vector<double>`); `reference_length` (the
 /// length the radii are relative to; pass 1 for absolute radii);
 /// `number_of_threads` (default 1; 0 = all hardware threads; the output does
-/// not depend on it).
+/// not depend on it); `tailor_measure` (`Tailor_measure::length`, default, or
+/// `centroid`).
 template <class TriangleMesh>
 class Tailor_curvature : public internal::Curvature_policy_base<TriangleMesh>
 {
@@ -592,6 +628,7 @@ public:
     relative_ = internal::to_radii(choose_parameter(get_parameter(np, internal_np::tailor_radii), default_radii()));
     threads_ = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
     sampling_ = choose_parameter(get_parameter(np, internal_np::tailor_sampling), default_sampling());
+    measure_ = choose_parameter(get_parameter(np, internal_np::tailor_measure), Tailor_measure::length);
     setup(choose_parameter(get_parameter(np, internal_np::reference_length), -1.));
   }
 
@@ -599,8 +636,10 @@ public:
   /// `reference_length <= 0` means the default one.
   Tailor_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                    const std::vector<double>& relative_radii = default_radii(), double reference_length = -1.,
-                   int number_of_threads = 1, double sampling = default_sampling())
-    : Base(tm, std::move(arrays)), relative_(relative_radii), threads_(number_of_threads), sampling_(sampling)
+                   int number_of_threads = 1, double sampling = default_sampling(),
+                   Tailor_measure measure = Tailor_measure::length)
+    : Base(tm, std::move(arrays)), relative_(relative_radii), threads_(number_of_threads), sampling_(sampling),
+      measure_(measure)
   {
     setup(reference_length);
   }
@@ -644,6 +683,7 @@ public:
   std::vector<Tailor_sample> samples_at(index v) const
   {
     internal::Tailor_engine engine(this->arrays(), this->triangles(), normal_);
+    engine.measure(measure_);
     std::vector<Tailor_sample> one(radii_.size());
     engine.sample(v, radii_, one.data());
     return one;
@@ -670,6 +710,7 @@ private:
     auto work = [&](index first_block, index stride) {
       internal::Tailor_engine engine(this->arrays(), this->triangles(), normal_);
       engine.count_curves(count_curves);
+      engine.measure(measure_);
       const index block = 256; // consecutive vertices are close: blocks keep the caches warm
       for(index b = first_block * block; b < count; b += stride * block)
         for(index i = b; i < std::min(count, b + block); ++i) job(engine, i);
@@ -750,6 +791,7 @@ private:
   double reference_ = 1.;
   int threads_ = 1;
   double sampling_ = default_sampling();
+  Tailor_measure measure_ = Tailor_measure::length;
   double edge_length_ = 0.;
   std::vector<Vec3> normal_;
 };
@@ -759,7 +801,7 @@ private:
 /// (relative to the reference length of `Tailor_curvature`):
 /// `angles[r][v]` for radius `r` and vertex index `v` (the mesh's default
 /// vertex index map).  Named parameters: `vertex_point_map`, `reference_length`,
-/// `number_of_threads`, `tailor_sampling` (as for `Tailor_curvature`).
+/// `number_of_threads`, `tailor_sampling`, `tailor_measure` (as for `Tailor_curvature`).
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void tailor_angles(const TriangleMesh& tm, const std::vector<double>& relative_radii,
                    std::vector<std::vector<double> >& angles,
@@ -776,7 +818,8 @@ void tailor_angles(const TriangleMesh& tm, const std::vector<double>& relative_r
   const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 1);
   const double sampling = choose_parameter(get_parameter(np, internal_np::tailor_sampling),
                                            Tailor_curvature<TriangleMesh>::default_sampling());
-  Tailor_curvature<TriangleMesh>(tm, arrays, relative_radii, reference, threads, sampling).angles(angles);
+  const Tailor_measure measure = choose_parameter(get_parameter(np, internal_np::tailor_measure), Tailor_measure::length);
+  Tailor_curvature<TriangleMesh>(tm, arrays, relative_radii, reference, threads, sampling, measure).angles(angles);
 }
 
 } // namespace Reeb_skeleton

@@ -115,11 +115,17 @@ public:
 
   /// Tailor curvature at `relative_radii` (fractions of the mesh's reference
   /// length; empty: the rule's default), regions above `threshold` (default
-  /// `Tailor_curvature::default_threshold()`, 0.75 pi), formed by `rule`.
+  /// `Tailor_curvature::default_threshold()`, 0.75 pi), formed by `rule`,
+  /// the angles read by `measure` (default: `Tailor_measure::centroid` with
+  /// `scale_discs`, which noise does not pull towards flat, and the paper's
+  /// `length` with `components`; doc/shape_quality.md).
   explicit Curvature_region_features(std::vector<double> relative_radii = {},
                                      std::optional<double> threshold = std::nullopt,
-                                     Feature_region_rule rule = Feature_region_rule::scale_discs)
-    : radii_(std::move(relative_radii)), threshold_(threshold), rule_(rule), policy_(nullptr)
+                                     Feature_region_rule rule = Feature_region_rule::scale_discs,
+                                     std::optional<Tailor_measure> measure = std::nullopt)
+    : radii_(std::move(relative_radii)), threshold_(threshold), rule_(rule), policy_(nullptr),
+      measure_(measure ? *measure
+                       : rule == Feature_region_rule::scale_discs ? Tailor_measure::centroid : Tailor_measure::length)
   {
     static_assert(std::is_void<CurvaturePolicy>::value, "give the curvature policy and a threshold");
   }
@@ -132,6 +138,8 @@ public:
   }
 
   Feature_region_rule rule() const { return rule_; }
+  /// How the Tailor angles are read (with `CurvaturePolicy = void`).
+  Tailor_measure measure() const { return measure_; }
 
   template <class TriangleMesh, class Distance>
   std::vector<Index> operator()(const Indexed_mesh<TriangleMesh>& mesh, const Distance&) const
@@ -143,7 +151,7 @@ public:
       threshold = threshold_ ? *threshold_ : Tailor::default_threshold();
       if(rule_ == Feature_region_rule::scale_discs) {
         const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? default_disc_radii() : radii_, -1.,
-                            1);
+                            1, Tailor::default_sampling(), measure_);
         std::vector<std::vector<double> > theta;
         tailor.angles(theta);
         // The regions are measured on the normalised arrays: radii in their unit
@@ -156,7 +164,7 @@ public:
         return internal::curvature_regions(mesh.arrays(), k, 0.5).representative;
       }
       const Tailor tailor(mesh.mesh(), mesh.shared_arrays(), radii_.empty() ? Tailor::default_radii() : radii_,
-                          -1., 1);
+                          -1., 1, Tailor::default_sampling(), measure_);
       k = internal::checked_curvature(mesh, tailor);
     } else {
       k = internal::checked_curvature(mesh, *policy_);
@@ -170,6 +178,7 @@ private:
   std::optional<double> threshold_;
   Feature_region_rule rule_;
   Policy_pointer policy_;
+  Tailor_measure measure_ = Tailor_measure::length;
 };
 
 } // namespace Reeb_skeleton
