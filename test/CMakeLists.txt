@@ -83,7 +83,7 @@ target_link_libraries(compile_fail_ignored PRIVATE Reeb_skeleton::Reeb_skeleton)
 target_compile_options(compile_fail_ignored PRIVATE -fsyntax-only)
 add_test(NAME compile_fail_ignored
          COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DTARGET=compile_fail_ignored
-                 "-DEXPECTED=epsilon_t is ignored when feature_point_policy_t;tailor_radii_t is ignored when feature_point_policy_t;distance_policy_t is ignored when vertex_function_map_t;cutoff_frequency_t is ignored when refinement_policy_t"
+                 "-DEXPECTED=epsilon_t is ignored when feature_point_policy_t;tailor_radii_t is ignored when feature_point_policy_t;tailor_measure_t is ignored when feature_point_policy_t;distance_policy_t is ignored when vertex_function_map_t;cutoff_frequency_t is ignored when refinement_policy_t"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
 # The Doxygen manual builds without a warning.
 find_package(Doxygen QUIET)

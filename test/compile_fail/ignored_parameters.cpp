@@ -23,6 +23,9 @@ int main()
   const std::vector<Mesh::Vertex_index> none;
   RS::affine_invariant_skeleton(
     m, RS::parameters::feature_point_policy(RS::make_fixed_feature_points(none)).tailor_radii(std::vector<double>{0.1}));
+  // The Tailor measure with a user's feature points.
+  RS::affine_invariant_skeleton(
+    m, RS::parameters::feature_point_policy(RS::make_fixed_feature_points(none)).tailor_measure(RS::Tailor_measure::length));
   // A distance with a user's function: nothing is measured.
   std::vector<double> f;
   RS::enhanced_topological_skeleton(
