@@ -59,8 +59,9 @@ enum Tailor_flag : unsigned char {
 enum class Tailor_measure {
   /// From the total length L of the curves: L = 2 pi R sin(theta) (SPEC,
   /// Mortara and Patane's measure; the default of `Tailor_curvature`).  Noise
-  /// makes a curve wiggle and lengthens it (by 5-10 % at a normal noise of
-  /// 0.2 % of the diagonal), which pulls every angle towards pi / 2.
+  /// makes a curve wiggle and lengthens it (by 3-10 % at the tips of a plush
+  /// toy under a normal noise of 0.2 % of the diagonal), which pulls every
+  /// angle towards pi / 2.
   length,
   /// From the distance g between p and the centroid of the curves (their
   /// points weighted by length): g = R |cos(theta)|.  The wiggles of noise

@@ -564,10 +564,10 @@ private:
 /// extremities of the same part of the shape.  The caps are flooded only from
 /// the extrema left over by the epsilon test.
 inline std::vector<std::size_t> crossed_by_caps(const Mesh_arrays& a, const std::vector<double>& fg1,
-                                                       const std::vector<double>& fg2,
-                                                       const std::vector<Mesh_arrays::index>& e1,
-                                                       const std::vector<Mesh_arrays::index>& e2,
-                                                       const std::vector<char>& crossed)
+                                                const std::vector<double>& fg2,
+                                                const std::vector<Mesh_arrays::index>& e1,
+                                                const std::vector<Mesh_arrays::index>& e2,
+                                                const std::vector<char>& crossed)
 {
   typedef Mesh_arrays::index index;
   const std::size_t n = std::size_t(a.number_of_real_vertices);
