@@ -67,6 +67,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -115,8 +116,9 @@ std::vector<K::Point_3> feature_positions(const Mesh& m, const Result& r)
   return p;
 }
 
-/// The crossing of the extrema under the defaults (`--extrema-crossing`).
-RS::Extrema_crossing defaults_crossing = RS::Extrema_crossing::epsilon_ball_cap_or_sum;
+/// The crossing of the extrema under the defaults (`--extrema-crossing`;
+/// none: the library's default, not a copy of it).
+std::optional<RS::Extrema_crossing> defaults_crossing;
 
 Row measure(const T::Shape_instance& s, bool literal)
 {
@@ -133,7 +135,8 @@ Row measure(const T::Shape_instance& s, bool literal)
                                                                   .constriction_rule(RS::Constriction_rule::concavity)
                                                                   .connected_parts(false)
                                                                   .merge_parts(false))
-                         : RS::enhanced_topological_skeleton(m, P::extrema_crossing(defaults_crossing));
+                         : defaults_crossing ? RS::enhanced_topological_skeleton(m, P::extrema_crossing(*defaults_crossing))
+                                             : RS::enhanced_topological_skeleton(m);
   row.seconds_tierny = seconds_since(t);
   row.tips = T::score_tips(s, feature_positions(m, r));
   std::vector<K::Point_3> detections;

@@ -39,17 +39,7 @@ typedef RS::Skeleton_result<Mesh> Result;
 
 Mesh mesh_of(const T::Soup& s) { return T::soup_to_mesh<Mesh>(s); }
 
-/// Breaks the exact mirror ties of procedural shapes (see test_skeleton.cpp).
-T::Soup jittered(T::Soup s, std::uint32_t seed = 5)
-{
-  T::Seeded_random rnd(seed);
-  for(auto& p : s.points) {
-    // drawn z first (GCC's former order of the arguments, which are unsequenced)
-    const double dz = rnd.uniform() - 0.5, dy = rnd.uniform() - 0.5, dx = rnd.uniform() - 0.5;
-    p = Point(p.x() + 1e-3 * dx, p.y() + 1e-3 * dy, p.z() + 1e-3 * dz);
-  }
-  return s;
-}
+using T::jittered; // breaks the exact mirror ties of procedural shapes (mesh_transforms.h)
 
 Result skeleton(const Mesh& m, std::size_t cutoff = 10)
 {

@@ -89,21 +89,7 @@ Summary run(const M& m, const NP& np = RS::parameters::default_values())
 
 Mesh mesh_of(const T::Soup& s) { return T::soup_to_mesh<Mesh>(s); }
 
-/// Procedural shapes are exactly symmetric: distances tie between mirror
-/// vertices, and the sweep breaks ties by vertex index, so which of two
-/// mirror vertices becomes a feature point follows the numbering.  A jitter
-/// of a thousandth of the shape's size removes the ties (rounding after a
-/// rotation cannot undo it), so that invariance can be checked vertex by vertex.
-T::Soup jittered(T::Soup s, std::uint32_t seed = 5)
-{
-  T::Seeded_random rnd(seed);
-  for(auto& p : s.points) {
-    // drawn z first (GCC's former order of the arguments, which are unsequenced)
-    const double dz = rnd.uniform() - 0.5, dy = rnd.uniform() - 0.5, dx = rnd.uniform() - 0.5;
-    p = K::Point_3(p.x() + 1e-3 * dx, p.y() + 1e-3 * dy, p.z() + 1e-3 * dz);
-  }
-  return s;
-}
+using T::jittered; // breaks the exact mirror ties of procedural shapes (mesh_transforms.h)
 
 } // namespace
 

@@ -152,6 +152,23 @@ inline void apply_affine(Soup& soup, const Matrix_3& A, const Vector_3& t)
   for(Point_3& p : soup.points) p = transform_point(A, t, p);
 }
 
+/// Procedural shapes are exactly symmetric: distances tie between mirror
+/// vertices, and the sweep breaks ties by vertex index, so which of two
+/// mirror vertices becomes a feature point follows the numbering.  A jitter
+/// of a thousandth of the shape's size (uniform in [-0.5, 0.5) 1e-3 per
+/// coordinate) removes the ties (rounding after a rotation cannot undo it),
+/// so that invariance can be checked vertex by vertex.
+inline Soup jittered(Soup s, std::uint32_t seed = 5)
+{
+  Seeded_random rnd(seed);
+  for(Point_3& p : s.points) {
+    // drawn z first (GCC's former order of the arguments, which are unsequenced)
+    const double dz = rnd.uniform() - 0.5, dy = rnd.uniform() - 0.5, dx = rnd.uniform() - 0.5;
+    p = Point_3(p.x() + 1e-3 * dx, p.y() + 1e-3 * dy, p.z() + 1e-3 * dz);
+  }
+  return s;
+}
+
 /// Similarity p -> scale * R p + translation, R the rotation by `angle` about
 /// `axis` through the origin.  Orientation is preserved for scale > 0.
 template <class Mesh>
