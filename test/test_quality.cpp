@@ -149,6 +149,21 @@ TEST_CASE("Persistent extrema: the floods from each extremum and the union-find 
             CHECK(floods == RS::internal::persistent_extrema(a, g, threshold, 40));
             CHECK(std::includes(all.begin(), all.end(), floods.begin(), floods.end()));
             filtered += all.size() - floods.size();
+            // Restricted to the maxima with a member of even index (as
+            // crossed_by_sum restricts the sum's to those near an unpaired
+            // extremum): the same answer for them, by floods and by the
+            // union-find the budget of 40 falls back to.
+            auto even_maximum = [](const RS::internal::Extremal_plateau& p) {
+              return p.maximum && std::any_of(p.members.begin(), p.members.end(), [](RS::Index v) { return v % 2 == 0; });
+            };
+            std::vector<RS::Index> kept;
+            for(const RS::internal::Extremal_plateau& p : RS::internal::extremal_plateaus(a, g))
+              if(even_maximum(p))
+                for(RS::Index v : p.members)
+                  if(std::binary_search(floods.begin(), floods.end(), v)) kept.push_back(v);
+            std::sort(kept.begin(), kept.end());
+            CHECK(RS::internal::persistent_extrema_if(a, g, threshold, even_maximum) == kept);
+            CHECK(RS::internal::persistent_extrema_if(a, g, threshold, even_maximum, 40) == kept);
           }
         }
       }

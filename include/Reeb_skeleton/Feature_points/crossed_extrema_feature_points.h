@@ -467,13 +467,20 @@ inline int plateau_is_persistent(const Mesh_arrays& a, const std::vector<double>
 /// below it or at its saddle, a few vertices for a bump, a cap for a tip.
 /// The union-find answers when the floods would visit more than
 /// `flood_budget` vertices (default: a quarter of the mesh); both give the
-/// same answer (test_quality.cpp compares them).
-inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, const std::vector<double>& f,
-                                                          double threshold, std::size_t flood_budget = std::size_t(-1))
+/// same answer (test_quality.cpp compares them).  Only the plateaus that
+/// `keep` (a predicate on `Extremal_plateau`) accepts are tested, and only
+/// their members returned: the sum's maxima near an unpaired extremum are a
+/// few of its many plateaus (`crossed_by_sum`).  By increasing index.
+template <class Keep>
+std::vector<Mesh_arrays::index> persistent_extrema_if(const Mesh_arrays& a, const std::vector<double>& f,
+                                                      double threshold, const Keep& keep,
+                                                      std::size_t flood_budget = std::size_t(-1))
 {
   typedef Mesh_arrays::index index;
   const index n = a.number_of_real_vertices;
-  const std::vector<Extremal_plateau> plateaus = extremal_plateaus(a, f);
+  std::vector<Extremal_plateau> plateaus = extremal_plateaus(a, f);
+  plateaus.erase(std::remove_if(plateaus.begin(), plateaus.end(), [&](const Extremal_plateau& p) { return !keep(p); }),
+                 plateaus.end());
   std::vector<index> e;
   if(!(threshold > 0.)) { // every persistence is at least 0
     for(const Extremal_plateau& p : plateaus) e.insert(e.end(), p.members.begin(), p.members.end());
@@ -484,7 +491,14 @@ inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, 
   std::vector<index> mark(static_cast<std::size_t>(n), -1);
   for(std::size_t k = 0; k < plateaus.size(); ++k) {
     const int persistent = plateau_is_persistent(a, f, plateaus[k], threshold, index(k), mark, budget);
-    if(persistent == -1) return persistent_extrema_by_union_find(a, f, threshold);
+    if(persistent == -1) { // the union-find, then only the kept plateaus' members
+      std::vector<char> kept(static_cast<std::size_t>(n), 0);
+      for(const Extremal_plateau& p : plateaus)
+        for(index v : p.members) kept[std::size_t(v)] = 1;
+      e = persistent_extrema_by_union_find(a, f, threshold);
+      e.erase(std::remove_if(e.begin(), e.end(), [&](index v) { return !kept[std::size_t(v)]; }), e.end());
+      return e;
+    }
     if(persistent == 1) {
       const std::vector<index> on_peak = members_on_first_peak(a, f, plateaus[k].members);
       e.insert(e.end(), on_peak.begin(), on_peak.end());
@@ -492,6 +506,13 @@ inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, 
   }
   std::sort(e.begin(), e.end());
   return e;
+}
+
+/// `persistent_extrema_if` over every extremal plateau.
+inline std::vector<Mesh_arrays::index> persistent_extrema(const Mesh_arrays& a, const std::vector<double>& f,
+                                                          double threshold, std::size_t flood_budget = std::size_t(-1))
+{
+  return persistent_extrema_if(a, f, threshold, [](const Extremal_plateau&) { return true; }, flood_budget);
 }
 
 /// The caps of extrema of one function `f`, by priority floods that share
@@ -595,21 +616,6 @@ inline std::vector<std::size_t> crossed_by_caps(const Mesh_arrays& a, const std:
   return out;
 }
 
-/// The vertices of `e` that are maxima of `f`: no real neighbour is higher
-/// (members of plateaus of maxima included).
-inline std::vector<Mesh_arrays::index> maxima_among(const Mesh_arrays& a, const std::vector<double>& f,
-                                                    const std::vector<Mesh_arrays::index>& e)
-{
-  std::vector<Mesh_arrays::index> out;
-  for(Mesh_arrays::index v : e) {
-    bool top = true;
-    for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); top && h != a.out_halfedges_end(v); ++h)
-      top = a.is_virtual(a.target[*h]) || !(f[std::size_t(a.target[*h])] > f[std::size_t(v)]);
-    if(top) out.push_back(v);
-  }
-  return out;
-}
-
 /// Whether the hill of `f` at its maximum `v`, the component of {f >= f(v) -
 /// depth} that holds v, lies within `limit` of v (`to_v`: the distances from
 /// v, bounded at `limit` or beyond).  The flood stops at the first vertex
@@ -678,15 +684,26 @@ std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::
 
   std::vector<double> sum(static_cast<std::size_t>(n));
   for(index v = 0; v < n; ++v) sum[std::size_t(v)] = 0.5 * (r.fg1[std::size_t(v)] + r.fg2[std::size_t(v)]);
-  const std::vector<index> tops = maxima_among(a, sum, persistent_extrema(a, sum, sum_persistence_factor * persistence));
   std::vector<double> to_unpaired;
   dist(unpaired, to_unpaired, 2. * radius);
+  auto near = [&](index v) {
+    return to_unpaired[std::size_t(v)] < 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])];
+  };
+  // Only the maxima near an unpaired extremum are tested for persistence:
+  // the sum is level along the geodesic between the diameter's ends and on
+  // a round body's far side, so its plateaus are many, and testing them all
+  // fell back to the union-find over the whole mesh (0.3 s of the 1M-face
+  // star's 0.7 s feature-point stage).
+  const std::vector<index> tops =
+    persistent_extrema_if(a, sum, sum_persistence_factor * persistence, [&](const Extremal_plateau& p) {
+      return p.maximum && std::any_of(p.members.begin(), p.members.end(), near);
+    });
   std::vector<index> out;
   std::vector<char> mark;
   std::vector<double> to_v;
   for(index v : tops) {
     const double limit = 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])];
-    if(!(to_unpaired[std::size_t(v)] < limit)) continue;
+    if(!near(v)) continue;
     mark.resize(std::size_t(n), 0);
     dist(std::vector<index>(1, v), to_v, limit);
     if(hill_within(a, sum, v, persistence, to_v, limit, mark)) out.push_back(v);
