@@ -30,6 +30,26 @@ namespace Reeb_skeleton {
 namespace IO {
 namespace internal {
 
+/// Reserves room for `nv` vertices, `ne` edges and `nf` faces where the
+/// mesh type has CGAL's `reserve()` overload (`Surface_mesh`,
+/// `HalfedgeDS_default`): a `Surface_mesh` grown one element at a time
+/// reallocates each of its property arrays about twenty times on 1M faces.
+template <class TriangleMesh>
+auto reserve_elements(TriangleMesh& tm, std::size_t nv, std::size_t ne, std::size_t nf, int)
+  -> decltype(reserve(tm, typename boost::graph_traits<TriangleMesh>::vertices_size_type(nv),
+                      typename boost::graph_traits<TriangleMesh>::edges_size_type(ne),
+                      typename boost::graph_traits<TriangleMesh>::faces_size_type(nf)),
+              void())
+{
+  reserve(tm, typename boost::graph_traits<TriangleMesh>::vertices_size_type(nv),
+          typename boost::graph_traits<TriangleMesh>::edges_size_type(ne),
+          typename boost::graph_traits<TriangleMesh>::faces_size_type(nf));
+}
+
+template <class TriangleMesh>
+void reserve_elements(TriangleMesh&, std::size_t, std::size_t, std::size_t, long)
+{}
+
 /// Adds to the empty mesh `tm` the vertices of `points` in order and the
 /// faces of `tris` in order.  Preconditions (what `validate_soup` checks):
 /// indices in range, no degenerate face, every edge in one or two faces,
@@ -45,6 +65,11 @@ void build_triangle_mesh(const std::vector<Point>& points, const std::vector<Sou
   typedef typename GT::face_descriptor face_descriptor;
 
   const std::size_t nv = points.size(), nf = tris.size();
+  const std::vector<Soup_half_edge> halves = sorted_half_edges(tris, nv);
+  std::size_t ne = 0; // the groups of corners on one unordered edge
+  for(std::size_t i = 0; i < halves.size(); ++ne)
+    i += i + 1 < halves.size() && halves[i + 1].lo == halves[i].lo && halves[i + 1].hi == halves[i].hi ? 2 : 1;
+  reserve_elements(tm, nv, ne, nf, 0);
   std::vector<vertex_descriptor> vertex(nv);
   for(std::size_t i = 0; i < nv; ++i) {
     vertex[i] = add_vertex(tm);
@@ -58,7 +83,6 @@ void build_triangle_mesh(const std::vector<Point>& points, const std::vector<Sou
   std::vector<halfedge_descriptor> of_corner(3 * nf);
   std::vector<halfedge_descriptor> border_out(nv, GT::null_halfedge()); // the border halfedge leaving a vertex
   std::vector<std::pair<halfedge_descriptor, std::size_t> > border; // with the soup index of its target
-  const std::vector<Soup_half_edge> halves = sorted_half_edges(tris, nv);
   for(std::size_t i = 0; i < halves.size();) {
     const bool pair = i + 1 < halves.size() && halves[i + 1].lo == halves[i].lo && halves[i + 1].hi == halves[i].hi;
     const std::size_t c = halves[i].corner;
