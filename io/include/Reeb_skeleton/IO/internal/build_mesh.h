@@ -31,7 +31,7 @@ namespace IO {
 namespace internal {
 
 /// Reserves room for `nv` vertices, `ne` edges and `nf` faces where the
-/// mesh type has CGAL's `reserve()` overload (`Surface_mesh`,
+/// mesh type has CGAL's `reserve()` overload (`Surface_mesh`, `Polyhedron_3`,
 /// `HalfedgeDS_default`): a `Surface_mesh` grown one element at a time
 /// reallocates each of its property arrays about twenty times on 1M faces.
 template <class TriangleMesh>
