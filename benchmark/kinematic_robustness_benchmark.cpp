@@ -18,10 +18,13 @@
 //
 //   kinematic_robustness_benchmark [SHARED_DATA_DIR] [--split tune|test] [--seeds N]
 //                                  [--faces F] [--persistence 0.2,0.5,1] [--no-shapes]
+//                                  [--crossing ball,cap,sum]
 //
 // Rules: `literal` (the method's default, the paper's 1-ring extrema) and
 // `persistent` at each factor of epsilon given (extrema_persistence =
-// factor * 0.05).  Prints one JSON line per mesh and rule:
+// factor * 0.05), each with every `Extrema_crossing` given (`ball`, the
+// method's default `epsilon_ball`; `cap`, `epsilon_ball_or_cap`; `sum`,
+// `epsilon_ball_cap_or_sum`, the skeletons' default); by default `ball` only.  Prints one JSON line per mesh and rule:
 //   {"bench":"kinematic_robustness","mesh":...,"rule":...,"vertices":...,"tips":...,"points":...,
 //    "noise":[...],"noise_points":[...],"hole":...,"limb":...}
 // then a summary line per rule over the procedural shapes:
@@ -65,14 +68,18 @@ struct Rule
 {
   std::string name;
   double factor = 0.; // 0: literal
+  RS::Extrema_crossing crossing = RS::Extrema_crossing::epsilon_ball;
 };
 
 RS::Skeleton_result<Mesh> run(const RT::Soup& s, const Rule& rule)
 {
   const Mesh m = RT::soup_to_mesh<Mesh>(s);
-  if(rule.factor == 0.) return RS::kinematic_reeb_graph(m, RS::parameters::extrema_rule(RS::Extrema_rule::literal));
-  return RS::kinematic_reeb_graph(
-    m, RS::parameters::extrema_rule(RS::Extrema_rule::persistent).extrema_persistence(rule.factor * 0.05));
+  if(rule.factor == 0.)
+    return RS::kinematic_reeb_graph(
+      m, RS::parameters::extrema_rule(RS::Extrema_rule::literal).extrema_crossing(rule.crossing));
+  return RS::kinematic_reeb_graph(m, RS::parameters::extrema_rule(RS::Extrema_rule::persistent)
+                                       .extrema_persistence(rule.factor * 0.05)
+                                       .extrema_crossing(rule.crossing));
 }
 
 struct Outcome
@@ -132,8 +139,7 @@ int main(int argc, char** argv)
   std::size_t seeds = 4;
   double faces = 12000.;
   bool shapes = true;
-  std::vector<Rule> rules = {{"literal", 0.}};
-  std::vector<std::string> factors = {"0.2", "0.5", "1"};
+  std::vector<std::string> factors = {"0.2", "0.5", "1"}, crossings = {"ball"};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&] { return B::option_value(argc, argv, i, "kinematic_robustness_benchmark"); };
@@ -141,10 +147,24 @@ int main(int argc, char** argv)
     else if(a == "--seeds") seeds = std::stoul(value());
     else if(a == "--faces") faces = std::stod(value());
     else if(a == "--persistence") factors = B::split_list(value());
+    else if(a == "--crossing") crossings = B::split_list(value());
     else if(a == "--no-shapes") shapes = false;
     else dir = a;
   }
-  for(const std::string& f : factors) rules.push_back({"persistent " + f + " epsilon", std::stod(f)});
+  const std::map<std::string, RS::Extrema_crossing> by_name = {{"ball", RS::Extrema_crossing::epsilon_ball},
+                                                               {"cap", RS::Extrema_crossing::epsilon_ball_or_cap},
+                                                               {"sum", RS::Extrema_crossing::epsilon_ball_cap_or_sum}};
+  std::vector<Rule> rules;
+  for(const std::string& c : crossings) {
+    const auto it = by_name.find(c);
+    if(it == by_name.end()) {
+      std::fprintf(stderr, "kinematic_robustness_benchmark: --crossing takes ball, cap or sum, not '%s'\n", c.c_str());
+      return 2;
+    }
+    const std::string suffix = crossings.size() > 1 ? ", " + c : "";
+    rules.push_back({"literal" + suffix, 0., it->second});
+    for(const std::string& f : factors) rules.push_back({"persistent " + f + " epsilon" + suffix, std::stod(f), it->second});
+  }
   B::print_build_line();
 
   // The cat of the shared collection: three draws of the noise (5 is the test's).
