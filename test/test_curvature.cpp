@@ -126,6 +126,17 @@ TEST_CASE("angle defects sum to 2 pi chi", "[curvature]")
     for(auto v : vertices(m))
       worst = std::max({worst, std::abs(k[v] - defect[std::size_t(v)]), std::abs(d[v] - defect[std::size_t(v)])});
     CHECK(worst < 1e-9);
+
+    // The policy reads the corners from the halfedges, without Triangle_arrays:
+    // the same corners in the same order, so the same sums to the bit.
+    const RS::Mesh_arrays a = RS::make_mesh_arrays(m);
+    const RS::internal::Triangle_arrays t = RS::internal::make_triangle_arrays(a);
+    const RS::internal::Vertex_geometry by_faces = RS::internal::vertex_geometry(a, t);
+    const RS::internal::Vertex_geometry by_halfedges = RS::internal::vertex_angles_and_areas(a);
+    CHECK(by_halfedges.angle_sum == by_faces.angle_sum);
+    CHECK(by_halfedges.mixed_area == by_faces.mixed_area);
+    CHECK(by_halfedges.normal.empty());
+    CHECK(RS::internal::boundary_vertices(a) == std::vector<char>(t.on_boundary.begin(), t.on_boundary.end()));
   }
 }
 

@@ -44,7 +44,7 @@ class Gaussian_curvature : public internal::Curvature_policy_base<TriangleMesh>
 public:
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Gaussian_curvature(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
-    : Base(tm, np), integrated_(parameters::choose_parameter(
+    : Base(tm, np, typename Base::Without_triangles()), integrated_(parameters::choose_parameter(
                         parameters::get_parameter(np, internal_np::integrated_curvature), false))
   {
     compute();
@@ -53,7 +53,7 @@ public:
   /// Reuses arrays already built from `tm` with its default vertex index map.
   Gaussian_curvature(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays,
                      bool integrated = false)
-    : Base(tm, std::move(arrays)), integrated_(integrated)
+    : Base(tm, std::move(arrays), typename Base::Without_triangles()), integrated_(integrated)
   {
     compute();
   }
@@ -82,7 +82,11 @@ public:
 private:
   void compute()
   {
-    const internal::Vertex_geometry g = internal::vertex_geometry(this->arrays(), this->triangles());
+    // From the halfedges: the same corners, in the same order, as through
+    // Triangle_arrays, which this policy does not build (see
+    // internal::vertex_angles_and_areas).
+    const internal::Vertex_geometry g = internal::vertex_angles_and_areas(this->arrays());
+    const std::vector<char> on_boundary = internal::boundary_vertices(this->arrays());
     const std::size_t n = g.angle_sum.size();
     // The arrays are normalised (Mesh_arrays::scale): areas back to the input's unit.
     const double s2 = this->arrays().scale * this->arrays().scale;
@@ -92,7 +96,7 @@ private:
     for(std::size_t v = 0; v < n; ++v) area_[v] = g.mixed_area[v] / s2;
     k_normalised_.resize(n);
     for(std::size_t v = 0; v < n; ++v) {
-      defect_[v] = (this->triangles().on_boundary[v] ? internal::pi : 2. * internal::pi) - g.angle_sum[v];
+      defect_[v] = (on_boundary[v] ? internal::pi : 2. * internal::pi) - g.angle_sum[v];
       // A vertex without face (rejected by the package's input checks) keeps
       // its defect 2 pi (a point has chi = 1) but gets K = 0, not infinity.
       k_[v] = area_[v] > 0. ? defect_[v] / area_[v] : 0.;

@@ -163,7 +163,7 @@ private:
     const double s2 = gaussian.arrays().scale * gaussian.arrays().scale;
     std::vector<double> area = gaussian.mixed_area_values();
     for(double& x : area) {
-      if(!std::isnormal(x)) return internal::vertex_geometry(gaussian.arrays(), gaussian.triangles()).mixed_area;
+      if(!std::isnormal(x)) return internal::vertex_angles_and_areas(gaussian.arrays()).mixed_area;
       x *= s2;
     }
     return area;

@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // What the curvature policies share: the mesh they are bound to, its vertex
-// index map, the compact arrays and triangles built once in the constructor,
-// and the copy of per-index values to a user's vertex property map.
+// index map, the compact arrays and triangles built once in the constructor
+// (the triangles only for the policies that need them), and the copy of
+// per-index values to a user's vertex property map.
 
 #ifndef REEB_SKELETON_INTERNAL_CURVATURE_POLICY_BASE_H
 #define REEB_SKELETON_INTERNAL_CURVATURE_POLICY_BASE_H
@@ -33,8 +34,24 @@ public:
   const Triangle_arrays& triangles() const { return triangles_; }
 
 protected:
+  /// For a policy that reads the halfedges of the arrays only
+  /// (`Gaussian_curvature`): its `triangles()` stay empty.
+  struct Without_triangles {};
+
   template <class NamedParameters>
   Curvature_policy_base(const TriangleMesh& tm, const NamedParameters& np)
+    : Curvature_policy_base(tm, np, Without_triangles())
+  {
+    triangles_ = make_triangle_arrays(*arrays_);
+  }
+
+  Curvature_policy_base(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays)
+    : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm)), arrays_(std::move(arrays)),
+      triangles_(make_triangle_arrays(*arrays_))
+  {}
+
+  template <class NamedParameters>
+  Curvature_policy_base(const TriangleMesh& tm, const NamedParameters& np, Without_triangles)
     : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm))
   {
     using parameters::choose_parameter;
@@ -44,12 +61,9 @@ protected:
                                 get_const_property_map(CGAL::vertex_point, tm));
     arrays_ = std::make_shared<const Mesh_arrays>(
       make_mesh_arrays(tm, vpm, vim_, choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits))));
-    triangles_ = make_triangle_arrays(*arrays_);
   }
-
-  Curvature_policy_base(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays)
-    : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm)), arrays_(std::move(arrays)),
-      triangles_(make_triangle_arrays(*arrays_))
+  Curvature_policy_base(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays, Without_triangles)
+    : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm)), arrays_(std::move(arrays))
   {}
 
   template <class VertexMap, class T>

@@ -151,22 +151,25 @@ struct Vertex_geometry
   std::vector<Vec3> normal;
 };
 
-inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arrays& t)
+/// `vertex_geometry` over `corners(v, fn)`, which calls `fn(p, q, r)` for
+/// every face around v as `for_each_corner` does; no normals when
+/// `with_normals` is false.
+template <class Corners>
+Vertex_geometry vertex_geometry_over(Mesh_arrays::index n, const Corners& corners, bool with_normals = true)
 {
   typedef Mesh_arrays::index index;
-  const index n = t.number_of_vertices;
   Vertex_geometry g;
   g.angle_sum.assign(n, 0.);
   g.mixed_area.assign(n, 0.);
-  g.normal.assign(n, Vec3{{0., 0., 0.}});
+  if(with_normals) g.normal.assign(n, Vec3{{0., 0., 0.}});
   for(index v = 0; v < n; ++v) {
-    for_each_corner(a, t, v, [&](const Vec3& p, const Vec3& q, const Vec3& r) {
+    corners(v, [&](const Vec3& p, const Vec3& q, const Vec3& r) {
       const Vec3 pq = q - p, pr = r - p, qr = r - q;
       const Vec3 n2 = cross(pq, pr); // twice the area, along the face normal
       const double twice_area = norm(n2);
       const double dp = dot(pq, pr), dq = -dot(pq, qr), dr = dot(pr, qr);
       g.angle_sum[v] += std::atan2(twice_area, dp);
-      g.normal[v] = g.normal[v] + n2;
+      if(with_normals) g.normal[v] = g.normal[v] + n2;
       double area;
       if(dp < 0.) area = twice_area / 4.;                     // obtuse at v
       else if(dq < 0. || dr < 0.) area = twice_area / 8.;     // obtuse elsewhere
@@ -175,6 +178,48 @@ inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arra
     });
   }
   return g;
+}
+
+inline Vertex_geometry vertex_geometry(const Mesh_arrays& a, const Triangle_arrays& t)
+{
+  return vertex_geometry_over(t.number_of_vertices, [&](Mesh_arrays::index v, const auto& fn) {
+    for_each_corner(a, t, v, fn);
+  });
+}
+
+/// `for_each_corner` read from the halfedges of `a`, without `Triangle_arrays`:
+/// the faces of v's outgoing halfedges in their order (that of
+/// `Triangle_arrays::faces_around`), the caps of the boundary loops left out,
+/// with the same corners, so sums over them are the same to the bit.
+template <class Function>
+void for_each_corner(const Mesh_arrays& a, Mesh_arrays::index v, Function fn)
+{
+  for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+    const Mesh_arrays::index q = a.target[*h], r = a.target[a.next[*h]];
+    if(a.is_virtual(q) || a.is_virtual(r)) continue;
+    fn(a.point[v], a.point[q], a.point[r]);
+  }
+}
+
+/// The corner angle sums and mixed areas (no normals) from the halfedges of
+/// `a`: what the Gaussian curvature needs.  Why not through
+/// `Triangle_arrays`: building them touches six arrays of the faces' size,
+/// half of the constriction refinement's curvature stage on 1M faces.
+inline Vertex_geometry vertex_angles_and_areas(const Mesh_arrays& a)
+{
+  return vertex_geometry_over(
+    a.number_of_real_vertices, [&](Mesh_arrays::index v, const auto& fn) { for_each_corner(a, v, fn); }, false);
+}
+
+/// Per real vertex of `a`, 1 when it lies on a boundary (a neighbour is
+/// virtual), as `Triangle_arrays::on_boundary`.
+inline std::vector<char> boundary_vertices(const Mesh_arrays& a)
+{
+  std::vector<char> b(std::size_t(a.number_of_real_vertices), 0);
+  for(Mesh_arrays::index v = 0; v < a.number_of_real_vertices; ++v)
+    for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+      if(a.is_virtual(a.target[*h])) b[std::size_t(v)] = 1;
+  return b;
 }
 
 /// Per vertex +1 or -1: -1 on a closed component whose faces turn inward
