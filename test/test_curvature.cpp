@@ -136,7 +136,15 @@ TEST_CASE("angle defects sum to 2 pi chi", "[curvature]")
     CHECK(by_halfedges.angle_sum == by_faces.angle_sum);
     CHECK(by_halfedges.mixed_area == by_faces.mixed_area);
     CHECK(by_halfedges.normal.empty());
-    CHECK(RS::internal::boundary_vertices(a) == std::vector<char>(t.on_boundary.begin(), t.on_boundary.end()));
+    const RS::internal::Defects_and_areas da = RS::internal::angle_defects_and_areas(a);
+    bool same_boundary = true, same_defects = true;
+    for(RS::Index v = 0; v < a.number_of_real_vertices; ++v) {
+      same_boundary = same_boundary && RS::internal::on_boundary(a, v) == bool(t.on_boundary[std::size_t(v)]);
+      same_defects = same_defects && da.defect[std::size_t(v)] == g.angle_defect_values()[std::size_t(v)];
+    }
+    CHECK(same_boundary);
+    CHECK(same_defects);
+    CHECK(da.mixed_area == by_faces.mixed_area);
   }
 }
 

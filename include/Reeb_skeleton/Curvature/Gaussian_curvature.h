@@ -85,18 +85,16 @@ private:
     // From the halfedges: the same corners, in the same order, as through
     // Triangle_arrays, which this policy does not build (see
     // internal::vertex_angles_and_areas).
-    const internal::Vertex_geometry g = internal::vertex_angles_and_areas(this->arrays());
-    const std::vector<char> on_boundary = internal::boundary_vertices(this->arrays());
-    const std::size_t n = g.angle_sum.size();
+    internal::Defects_and_areas g = internal::angle_defects_and_areas(this->arrays());
+    const std::size_t n = g.defect.size();
     // The arrays are normalised (Mesh_arrays::scale): areas back to the input's unit.
     const double s2 = this->arrays().scale * this->arrays().scale;
-    defect_.resize(n);
+    defect_ = std::move(g.defect);
     k_.resize(n);
     area_.resize(n);
     for(std::size_t v = 0; v < n; ++v) area_[v] = g.mixed_area[v] / s2;
     k_normalised_.resize(n);
     for(std::size_t v = 0; v < n; ++v) {
-      defect_[v] = (on_boundary[v] ? internal::pi : 2. * internal::pi) - g.angle_sum[v];
       // A vertex without face (rejected by the package's input checks) keeps
       // its defect 2 pi (a point has chi = 1) but gets K = 0, not infinity.
       k_[v] = area_[v] > 0. ? defect_[v] / area_[v] : 0.;

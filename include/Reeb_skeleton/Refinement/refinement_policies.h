@@ -53,7 +53,8 @@ struct No_refinement
 /// \tparam CurvaturePolicy a `VertexCurvaturePolicy` bound to the mesh whose
 /// values are a Gaussian curvature (1 / length^2: the depth test multiplies
 /// them by squared contour radii), kept by reference; `void` (default):
-/// `Gaussian_curvature`, built on the arrays of the method's `Indexed_mesh`.
+/// the Gaussian curvature of `Gaussian_curvature`, from the arrays of the
+/// method's `Indexed_mesh`.
 template <class CurvaturePolicy = void>
 class Constriction_refinement
 {
@@ -85,23 +86,22 @@ public:
     // where curvatures stay finite at any input scale.
     const std::size_t passes = options_.curvature_smoothing;
     if constexpr(std::is_void<CurvaturePolicy>::value) {
-      // The mesh's arrays were built from the same vertex point map: reuse them.
-      const Gaussian_curvature<TriangleMesh> gaussian(mesh.mesh(), mesh.shared_arrays());
-      if(passes == 0) {
-        r.contour_scalar = gaussian.normalised_values();
-      } else {
-        // Smooth the angle defects and the mixed areas with the same
-        // operator and divide: the ratio of two local integrals, so that by
-        // Gauss-Bonnet the noise cancels (a mean of the density K itself is
-        // biased: its noise is skewed towards the peaks).  The defects are
-        // unitless and the areas those of the normalised arrays.
-        std::vector<double> defect = gaussian.angle_defect_values();
-        std::vector<double> area = normalised_mixed_areas(gaussian);
-        internal::smooth_over_rings(mesh.arrays(), defect, passes);
-        internal::smooth_over_rings(mesh.arrays(), area, passes);
-        r.contour_scalar.resize(defect.size());
-        for(std::size_t v = 0; v < defect.size(); ++v) r.contour_scalar[v] = area[v] > 0. ? defect[v] / area[v] : 0.;
-      }
+      // The Gaussian curvature (`Gaussian_curvature`'s defects and mixed
+      // areas) from the mesh's own arrays, built from the same vertex point
+      // map; only the two arrays the ratio needs (on 1M faces every array
+      // of the vertices' size touched for the first time costs).
+      internal::Defects_and_areas g = internal::angle_defects_and_areas(mesh.arrays());
+      // Without smoothing, K itself; else smooth the angle defects and the
+      // mixed areas with the same operator and divide: the ratio of two
+      // local integrals, so that by Gauss-Bonnet the noise cancels (a mean of
+      // the density K itself is biased: its noise is skewed towards the
+      // peaks).  The defects are unitless and the areas those of the
+      // normalised arrays.
+      internal::smooth_over_rings(mesh.arrays(), g.defect, passes);
+      internal::smooth_over_rings(mesh.arrays(), g.mixed_area, passes);
+      r.contour_scalar.resize(g.defect.size());
+      for(std::size_t v = 0; v < g.defect.size(); ++v)
+        r.contour_scalar[v] = g.mixed_area[v] > 0. ? g.defect[v] / g.mixed_area[v] : 0.;
     } else {
       r.contour_scalar = internal::checked_curvature(mesh, *policy_);
       const double s2 = mesh.arrays().scale * mesh.arrays().scale;
@@ -150,24 +150,6 @@ public:
 
 private:
   static void check(const Constriction_options& o) { internal::check_constriction_options(o); }
-
-  /// The mixed areas of `gaussian`'s vertices in its arrays' normalised
-  /// unit.  Why not measured again: the vertex geometry (an atan2 per
-  /// corner) was a third of the curvature stage.  `gaussian` keeps them in
-  /// the input's unit, divided by scale^2, a power of two: that division is
-  /// exact, and the product undoes it, wherever the quotient is a normal
-  /// number; elsewhere (an extreme scale) they are measured again.
-  template <class TriangleMesh>
-  static std::vector<double> normalised_mixed_areas(const Gaussian_curvature<TriangleMesh>& gaussian)
-  {
-    const double s2 = gaussian.arrays().scale * gaussian.arrays().scale;
-    std::vector<double> area = gaussian.mixed_area_values();
-    for(double& x : area) {
-      if(!std::isnormal(x)) return internal::vertex_angles_and_areas(gaussian.arrays()).mixed_area;
-      x *= s2;
-    }
-    return area;
-  }
 
   Constriction_options options_;
   const Policy_type* policy_;

@@ -211,15 +211,28 @@ inline Vertex_geometry vertex_angles_and_areas(const Mesh_arrays& a)
     a.number_of_real_vertices, [&](Mesh_arrays::index v, const auto& fn) { for_each_corner(a, v, fn); }, false);
 }
 
-/// Per real vertex of `a`, 1 when it lies on a boundary (a neighbour is
+/// Whether the real vertex `v` of `a` lies on a boundary (a neighbour is
 /// virtual), as `Triangle_arrays::on_boundary`.
-inline std::vector<char> boundary_vertices(const Mesh_arrays& a)
+inline bool on_boundary(const Mesh_arrays& a, Mesh_arrays::index v)
 {
-  std::vector<char> b(std::size_t(a.number_of_real_vertices), 0);
+  for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+    if(a.is_virtual(a.target[*h])) return true;
+  return false;
+}
+
+/// Per real vertex: the angle defect (2 pi, pi on a boundary, minus the
+/// corner angles; unitless) and the mixed area in the unit of `a`.
+struct Defects_and_areas
+{
+  std::vector<double> defect, mixed_area;
+};
+
+inline Defects_and_areas angle_defects_and_areas(const Mesh_arrays& a)
+{
+  Vertex_geometry g = vertex_angles_and_areas(a);
   for(Mesh_arrays::index v = 0; v < a.number_of_real_vertices; ++v)
-    for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
-      if(a.is_virtual(a.target[*h])) b[std::size_t(v)] = 1;
-  return b;
+    g.angle_sum[std::size_t(v)] = (on_boundary(a, v) ? pi : 2. * pi) - g.angle_sum[std::size_t(v)];
+  return {std::move(g.angle_sum), std::move(g.mixed_area)};
 }
 
 /// Per vertex +1 or -1: -1 on a closed component whose faces turn inward

@@ -45,6 +45,7 @@ inline std::vector<double> barycentric_areas(const Mesh_arrays& a)
 inline void smooth_over_rings(const Mesh_arrays& a, std::vector<double>& x, std::size_t passes,
                               const std::vector<double>& weight = {})
 {
+  if(passes == 0) return;
   std::vector<double> y(x.size());
   const bool weighted = weight.size() == x.size();
   for(std::size_t p = 0; p < passes; ++p) {
