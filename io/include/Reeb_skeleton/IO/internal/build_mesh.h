@@ -66,9 +66,12 @@ void build_triangle_mesh(const std::vector<Point>& points, const std::vector<Sou
 
   const std::size_t nv = points.size(), nf = tris.size();
   const std::vector<Soup_half_edge> halves = sorted_half_edges(tris, nv);
+  // Whether halves[i] and the next one are the two corners of one edge.
+  auto paired = [&](std::size_t i) {
+    return i + 1 < halves.size() && halves[i + 1].lo == halves[i].lo && halves[i + 1].hi == halves[i].hi;
+  };
   std::size_t ne = 0; // the groups of corners on one unordered edge
-  for(std::size_t i = 0; i < halves.size(); ++ne)
-    i += i + 1 < halves.size() && halves[i + 1].lo == halves[i].lo && halves[i + 1].hi == halves[i].hi ? 2 : 1;
+  for(std::size_t i = 0; i < halves.size(); ++ne) i += paired(i) ? 2 : 1;
   reserve_elements(tm, nv, ne, nf, 0);
   std::vector<vertex_descriptor> vertex(nv);
   for(std::size_t i = 0; i < nv; ++i) {
@@ -84,7 +87,7 @@ void build_triangle_mesh(const std::vector<Point>& points, const std::vector<Sou
   std::vector<halfedge_descriptor> border_out(nv, GT::null_halfedge()); // the border halfedge leaving a vertex
   std::vector<std::pair<halfedge_descriptor, std::size_t> > border; // with the soup index of its target
   for(std::size_t i = 0; i < halves.size();) {
-    const bool pair = i + 1 < halves.size() && halves[i + 1].lo == halves[i].lo && halves[i + 1].hi == halves[i].hi;
+    const bool pair = paired(i);
     const std::size_t c = halves[i].corner;
     const halfedge_descriptor h = halfedge(add_edge(tm), tm), o = opposite(h, tm);
     of_corner[c] = h;
