@@ -686,9 +686,8 @@ std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::
   for(index v = 0; v < n; ++v) sum[std::size_t(v)] = 0.5 * (r.fg1[std::size_t(v)] + r.fg2[std::size_t(v)]);
   std::vector<double> to_unpaired;
   dist(unpaired, to_unpaired, 2. * radius);
-  auto near = [&](index v) {
-    return to_unpaired[std::size_t(v)] < 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])];
-  };
+  auto limit_of = [&](index v) { return 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])]; };
+  auto near = [&](index v) { return to_unpaired[std::size_t(v)] < limit_of(v); };
   // Only the maxima near an unpaired extremum are tested for persistence:
   // the sum is level along the geodesic between the diameter's ends and on
   // a round body's far side, so its plateaus are many, and testing them all
@@ -702,8 +701,8 @@ std::vector<Mesh_arrays::index> crossed_by_sum(const Mesh_arrays& a, const std::
   std::vector<char> mark;
   std::vector<double> to_v;
   for(index v : tops) {
-    const double limit = 2. * epsilon * r.diameter[std::size_t(comp[std::size_t(v)])];
     if(!near(v)) continue;
+    const double limit = limit_of(v);
     mark.resize(std::size_t(n), 0);
     dist(std::vector<index>(1, v), to_v, limit);
     if(hill_within(a, sum, v, persistence, to_v, limit, mark)) out.push_back(v);
