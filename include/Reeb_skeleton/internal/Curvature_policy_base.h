@@ -46,9 +46,10 @@ protected:
   }
 
   Curvature_policy_base(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays)
-    : tm_(&tm), vim_(CGAL::get_initialized_vertex_index_map(tm)), arrays_(std::move(arrays)),
-      triangles_(make_triangle_arrays(*arrays_))
-  {}
+    : Curvature_policy_base(tm, std::move(arrays), Without_triangles())
+  {
+    triangles_ = make_triangle_arrays(*arrays_);
+  }
 
   template <class NamedParameters>
   Curvature_policy_base(const TriangleMesh& tm, const NamedParameters& np, Without_triangles)
