@@ -37,6 +37,8 @@
 #include "procedural_shapes.h"
 #include "robustness_measures.h"
 
+#include "../tools/rule_names.h"
+
 #include <Reeb_skeleton/kinematic_reeb_graph.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -47,8 +49,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -151,19 +153,18 @@ int main(int argc, char** argv)
     else if(a == "--no-shapes") shapes = false;
     else dir = a;
   }
-  const std::map<std::string, RS::Extrema_crossing> by_name = {{"ball", RS::Extrema_crossing::epsilon_ball},
-                                                               {"cap", RS::Extrema_crossing::epsilon_ball_or_cap},
-                                                               {"sum", RS::Extrema_crossing::epsilon_ball_cap_or_sum}};
   std::vector<Rule> rules;
   for(const std::string& c : crossings) {
-    const auto it = by_name.find(c);
-    if(it == by_name.end()) {
-      std::fprintf(stderr, "kinematic_robustness_benchmark: --crossing takes ball, cap or sum, not '%s'\n", c.c_str());
+    RS::Extrema_crossing crossing;
+    try {
+      crossing = reeb_skeleton_cli::rule_from_name<RS::Extrema_crossing>(c);
+    } catch(const std::invalid_argument& e) {
+      std::fprintf(stderr, "kinematic_robustness_benchmark: --crossing %s\n", e.what());
       return 2;
     }
     const std::string suffix = crossings.size() > 1 ? ", " + c : "";
-    rules.push_back({"literal" + suffix, 0., it->second});
-    for(const std::string& f : factors) rules.push_back({"persistent " + f + " epsilon" + suffix, std::stod(f), it->second});
+    rules.push_back({"literal" + suffix, 0., crossing});
+    for(const std::string& f : factors) rules.push_back({"persistent " + f + " epsilon" + suffix, std::stod(f), crossing});
   }
   B::print_build_line();
 

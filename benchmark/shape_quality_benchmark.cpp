@@ -56,6 +56,7 @@
 #include "benchmark_support.h"
 
 #include "../tools/composition.h"
+#include "../tools/rule_names.h"
 #include "articulated_shapes.h"
 #include "segmentation_metrics.h"
 #include "shape_scores.h"
@@ -500,8 +501,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "shape_quality_benchmark: --extrema-crossing takes cap or sum, not '%s'\n", c.c_str());
         return 2;
       }
-      defaults_crossing =
-        c == "sum" ? RS::Extrema_crossing::epsilon_ball_cap_or_sum : RS::Extrema_crossing::epsilon_ball_or_cap;
+      defaults_crossing = reeb_skeleton_cli::rule_from_name<RS::Extrema_crossing>(c);
     } else {
       std::fprintf(stderr, "shape_quality_benchmark: unknown argument '%s'\n", a.c_str());
       return 2;

@@ -16,6 +16,8 @@
 #ifndef REEB_SKELETON_TOOLS_CLI_OPTIONS_H
 #define REEB_SKELETON_TOOLS_CLI_OPTIONS_H
 
+#include "rule_names.h"
+
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -239,24 +241,24 @@ inline void add_options(CLI::App& app, Options& o)
   app.add_option("--extrema", o.extrema,
                  "crossed extrema from: persistent (topological persistence >= 0.2 epsilon, default) | literal "
                  "(every 1-ring extremum, the paper's)")
-    ->check(one_of({"persistent", "literal"}))->group(method);
+    ->check(one_of(rule_names<RS::Extrema_rule>()))->group(method);
   app.add_option("--extrema-crossing", o.extrema_crossing,
                  "crossed extrema pair when: sum (as cap, and an unpaired extremum gives the maximum of "
                  "fg1 + fg2 within 2 epsilon of it whose hill lies within 2 epsilon, default) | cap (within "
                  "epsilon, or each in the other's cap up to its saddle) | ball (within epsilon, SPEC 1.2)")
-    ->check(one_of({"sum", "cap", "ball"}))->group(method);
+    ->check(one_of(rule_names<RS::Extrema_crossing>()))->group(method);
   app.add_option("--constriction-rule", o.constriction_rule,
                  "narrowing (narrower than both sides, deepest first, default) | concavity (every strong "
                  "concavity minimum, the paper's)")
-    ->check(one_of({"narrowing", "concavity"}))->group(method);
+    ->check(one_of(rule_names<RS::Constriction_rule>()))->group(method);
   app.add_option("--region-rule", o.region_rule,
                  "tailor: discs (high-curvature caps per radius, united, default) | components (of the largest "
                  "angle above the threshold, the paper's)")
-    ->check(one_of({"discs", "components"}))->group(method);
+    ->check(one_of(rule_names<RS::Feature_region_rule>()))->group(method);
   app.add_option("--tailor-measure", o.tailor_measure,
                  "tailor: the angle from the sphere's curves by their centroid (robust to noise; default with "
                  "discs) | length (the paper's; default with components)")
-    ->check(one_of({"centroid", "length"}))->group(method);
+    ->check(one_of(rule_names<RS::Tailor_measure>()))->group(method);
   app.add_flag_callback("--connected-parts", [&o] { o.connected_parts = true; },
                         "every part one edge-connected set of faces (default)")->group(method);
   app.add_flag_callback("--no-connected-parts", [&o] { o.connected_parts = false; },
@@ -272,7 +274,7 @@ inline void add_options(CLI::App& app, Options& o)
   app.add_option("--merge-rule", o.merge_rule,
                  "with the merge: branches (at a split the clearly widest branch continues the node, default) | "
                  "events (every split or merge of contours bounds parts)")
-    ->check(one_of({"branches", "events"}))->group(method);
+    ->check(one_of(rule_names<RS::Merge_rule>()))->group(method);
   app.add_option("--cutoff", o.cutoff, "low-pass cutoff of the concavity curves (10)")
     ->check(integer_in(0, 1000000000))->group(method);
   app.add_flag_callback("--refine", [&o] { o.refine = 1; }, "subdivide nodes at constrictions")->group(method);

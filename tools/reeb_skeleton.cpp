@@ -120,18 +120,14 @@ Composition composition_of(const Options& o)
   c.fs_weight = o.fs_weight;
   if(o.has_threshold) c.threshold = o.threshold;
   c.cutoff = o.cutoff;
-  c.extrema = o.extrema == "literal" ? RS::Extrema_rule::literal : RS::Extrema_rule::persistent;
-  c.crossing = o.extrema_crossing == "ball"  ? RS::Extrema_crossing::epsilon_ball
-               : o.extrema_crossing == "cap" ? RS::Extrema_crossing::epsilon_ball_or_cap
-                                             : RS::Extrema_crossing::epsilon_ball_cap_or_sum;
-  c.constrictions =
-    o.constriction_rule == "concavity" ? RS::Constriction_rule::concavity : RS::Constriction_rule::narrowing;
-  c.regions = o.region_rule == "components" ? RS::Feature_region_rule::components : RS::Feature_region_rule::scale_discs;
-  if(!o.tailor_measure.empty())
-    c.measure = o.tailor_measure == "length" ? RS::Tailor_measure::length : RS::Tailor_measure::centroid;
+  c.extrema = rule_from_name<RS::Extrema_rule>(o.extrema);
+  c.crossing = rule_from_name<RS::Extrema_crossing>(o.extrema_crossing);
+  c.constrictions = rule_from_name<RS::Constriction_rule>(o.constriction_rule);
+  c.regions = rule_from_name<RS::Feature_region_rule>(o.region_rule);
+  if(!o.tailor_measure.empty()) c.measure = rule_from_name<RS::Tailor_measure>(o.tailor_measure);
   c.connected_parts = o.connected_parts;
   c.merge_parts = o.merge_parts, c.minimum_part_area = o.minimum_part_area;
-  c.merge_rule = o.merge_rule == "events" ? RS::Merge_rule::events : RS::Merge_rule::branches;
+  c.merge_rule = rule_from_name<RS::Merge_rule>(o.merge_rule);
   if(c.method == "kinematic") {
     // What kinematic_reeb_graph_sequence runs (kinematic_reeb_graph.h): the
     // paper's extrema and crossing unless asked for, each frame's regions as

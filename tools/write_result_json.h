@@ -109,18 +109,15 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"threshold", c.threshold ? *c.threshold : RS::Tailor_curvature<Mesh>::default_threshold()},
     {"cutoff", o.cutoff},
     {"refine", c.refine == 1},
-    {"extrema", c.extrema == RS::Extrema_rule::literal ? "literal" : "persistent"},
-    {"extrema_crossing", c.crossing == RS::Extrema_crossing::epsilon_ball          ? "ball"
-                         : c.crossing == RS::Extrema_crossing::epsilon_ball_or_cap ? "cap"
-                                                                                   : "sum"},
-    {"constriction_rule", c.constrictions == RS::Constriction_rule::concavity ? "concavity" : "narrowing"},
-    {"region_rule", c.regions == RS::Feature_region_rule::components ? "components" : "discs"},
-    {"tailor_measure", RS::Curvature_region_features<>({}, std::nullopt, c.regions, c.measure).measure() ==
-                           RS::Tailor_measure::centroid ? "centroid" : "length"},
+    {"extrema", rule_name(c.extrema)},
+    {"extrema_crossing", rule_name(c.crossing)},
+    {"constriction_rule", rule_name(c.constrictions)},
+    {"region_rule", rule_name(c.regions)},
+    {"tailor_measure", rule_name(RS::Curvature_region_features<>({}, std::nullopt, c.regions, c.measure).measure())},
     {"connected_parts", c.connected_parts},
     {"merge_parts", c.merge_parts},
     {"minimum_part_area", c.minimum_part_area},
-    {"merge_rule", c.merge_rule == RS::Merge_rule::events ? "events" : "branches"}};
+    {"merge_rule", rule_name(c.merge_rule)}};
 
   Json features = Json::array();
   for(auto v : r.feature_points) features.push_back(input_vertex(v));
