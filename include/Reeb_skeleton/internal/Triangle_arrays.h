@@ -70,6 +70,15 @@ struct Triangle_arrays
   }
 };
 
+/// Whether the real vertex `v` of `a` lies on a boundary (a neighbour is
+/// virtual) (`Triangle_arrays::on_boundary`).
+inline bool on_boundary(const Mesh_arrays& a, Mesh_arrays::index v)
+{
+  for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
+    if(a.is_virtual(a.target[*h])) return true;
+  return false;
+}
+
 /// The real faces of `a` (those without virtual vertex).
 inline Triangle_arrays make_triangle_arrays(const Mesh_arrays& a)
 {
@@ -119,10 +128,9 @@ inline Triangle_arrays make_triangle_arrays(const Mesh_arrays& a)
   t.faces_around.reserve(3 * std::size_t(nf));
   for(index v = 0; v < n; ++v) {
     t.face_begin[v] = index(t.faces_around.size());
-    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
-      if(a.is_virtual(a.target[*h])) t.on_boundary[v] = 1;
+    t.on_boundary[v] = on_boundary(a, v);
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
       if(face_of[*h] != -1) t.faces_around.push_back(face_of[*h]);
-    }
   }
   t.face_begin[n] = index(t.faces_around.size());
   return t;
@@ -209,15 +217,6 @@ inline Vertex_geometry vertex_angles_and_areas(const Mesh_arrays& a)
 {
   return vertex_geometry_over(
     a.number_of_real_vertices, [&](Mesh_arrays::index v, const auto& fn) { for_each_corner(a, v, fn); }, false);
-}
-
-/// Whether the real vertex `v` of `a` lies on a boundary (a neighbour is
-/// virtual), as `Triangle_arrays::on_boundary`.
-inline bool on_boundary(const Mesh_arrays& a, Mesh_arrays::index v)
-{
-  for(const Mesh_arrays::index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h)
-    if(a.is_virtual(a.target[*h])) return true;
-  return false;
 }
 
 /// Per real vertex: the angle defect (2 pi, pi on a boundary, minus the
