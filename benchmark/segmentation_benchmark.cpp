@@ -9,11 +9,12 @@
 // Usage: segmentation_benchmark [SHARED_DIR [MODEL_ID...]]
 // SHARED_DIR defaults to the CMake cache variable REEB_SKELETON_SHARED_DIR.
 // Output: one JSON line per model and method, then a summary table.  Our
-// method runs four times: with the package's defaults ("tierny"), without
+// method runs five times: with the package's defaults ("tierny"), without
 // the merge of parts ("unmerged", merge_parts(false)), with the crossing
 // by caps alone ("cap", extrema_crossing(epsilon_ball_or_cap), the default
 // until the crossing through the sum) and with the paper's literal rules ("literal": 1-ring extrema crossed within epsilon, every strong concavity
-// minimum, the sweep's regions as they are).  Part counts are also given
+// minimum, the sweep's regions as they are), and with the limbs' boundaries
+// moved to their creases ("junctions", junction_boundaries(true)).  Part counts are also given
 // against the median count of the humans' segmentations of the model.
 // Nothing here was tuned on these models.
 
@@ -328,23 +329,25 @@ int main(int argc, char** argv)
     // "cap": the defaults with the crossing by caps alone
     // (extrema_crossing(epsilon_ball_or_cap)), without the sum of the two
     // distances.
-    for(const char* method : {"tierny", "unmerged", "cap", "literal"}) {
-      const bool literal = std::string(method) == "literal";
+    // "junctions": the defaults with junction_boundaries(true).
+    auto run_method = [&](const std::string& method) {
+      namespace P = RS::parameters;
+      if(method == "literal")
+        return RS::enhanced_topological_skeleton(m, P::extrema_rule(RS::Extrema_rule::literal)
+                                                      .extrema_crossing(RS::Extrema_crossing::epsilon_ball)
+                                                      .constriction_rule(RS::Constriction_rule::concavity)
+                                                      .connected_parts(false)
+                                                      .merge_parts(false));
+      if(method == "unmerged") return RS::enhanced_topological_skeleton(m, P::merge_parts(false));
+      if(method == "cap")
+        return RS::enhanced_topological_skeleton(m, P::extrema_crossing(RS::Extrema_crossing::epsilon_ball_or_cap));
+      if(method == "junctions") return RS::enhanced_topological_skeleton(m, P::junction_boundaries(true));
+      return RS::enhanced_topological_skeleton(m);
+    };
+    for(const char* method : {"tierny", "unmerged", "cap", "literal", "junctions"}) {
       try {
-        namespace P = RS::parameters;
         const Stopwatch watch;
-        const auto r = literal ? RS::enhanced_topological_skeleton(
-                                   m, P::extrema_rule(RS::Extrema_rule::literal)
-                                        .extrema_crossing(RS::Extrema_crossing::epsilon_ball)
-                                        .constriction_rule(RS::Constriction_rule::concavity)
-                                        .connected_parts(false)
-                                        .merge_parts(false))
-                               : std::string(method) == "unmerged"
-                                   ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
-                               : std::string(method) == "cap"
-                                   ? RS::enhanced_topological_skeleton(
-                                       m, P::extrema_crossing(RS::Extrema_crossing::epsilon_ball_or_cap))
-                                   : RS::enhanced_topological_skeleton(m);
+        const auto r = run_method(method);
         const std::pair<double, double> t = watch.seconds();
         Score s = score(m, r.face_node, humans);
         s.model = model, s.category = category, s.method = method, s.seconds = t.first, s.cpu_seconds = t.second;
@@ -413,7 +416,7 @@ int main(int argc, char** argv)
     print_row(s.model, s.category, s.method, std::to_string(s.segments),
               s.human_median_segments > 0. ? double(s.segments) / s.human_median_segments : std::nan(""), s.cd, s.hd,
               s.ri, s.gce, s.lce, s.seconds, s.cpu_seconds);
-  const std::array<const char*, 6> methods = {"tierny", "unmerged", "cap", "literal", "sdf", "human"};
+  const std::array<const char*, 7> methods = {"tierny", "unmerged", "cap", "literal", "junctions", "sdf", "human"};
   for(const char* method : methods) print_average(scores, "all", method, false);
   for(const char* method : methods) print_average(scores, "artic.", method, true);
   std::cout << "\n/humans: part count over the median part count of the model's human segmentations (in the "
@@ -423,7 +426,7 @@ int main(int argc, char** argv)
                "literal = the "
                "same with the paper's rules (extrema_rule literal, extrema_crossing epsilon_ball, constriction_rule "
                "concavity, connected_parts "
-               "false, merge_parts false), sdf = "
+               "false, merge_parts false), junctions = the defaults with junction_boundaries(true), sdf = "
                "CGAL::segmentation_via_sdf_values() with default parameters, human = each human "
                "segmentation against the other humans of the model (leave one out; seconds not measured)\n";
   std::cout << "articulated categories: human, hand, fourleg, octopus, ant, teddy, armadillo, plier\n";

@@ -47,7 +47,8 @@
 // `--merge-sweep off,events/0.1,branches/0.1/2,...`: instead, the main method
 // with its defaults but `merge_parts(false)` (off), `merge_rule(events)` with
 // `minimum_part_area(AREA)`, or `merge_rule(branches)` with AREA and
-// `merge_continuation_ratio(RATIO)`, on every instance;
+// `merge_continuation_ratio(RATIO)`, or `junction_boundaries(true)`
+// (junctions), on every instance;
 // one JSON line each ({"bench":"shape_quality_merge",...}: parts against the
 // model's part labels, area-weighted Rand-index error and Hamming distance,
 // cycles = genus, parts connected, constrictions) and a table per setting.
@@ -404,14 +405,16 @@ Merge_row measure_merge(const T::Shape_instance& s, const std::string& setting)
 {
   namespace P = RS::parameters;
   const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
-  // "off", or "events/AREA" or "branches/AREA/RATIO".
+  // "off", "junctions" (the defaults with junction_boundaries(true)), or
+  // "events/AREA" or "branches/AREA/RATIO".
   const std::vector<std::string> f = [&] {
     std::vector<std::string> out;
     std::stringstream in(setting);
     for(std::string x; std::getline(in, x, '/');) out.push_back(x);
     return out;
   }();
-  const auto r = setting == "off" ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
+  const auto r = setting == "off"         ? RS::enhanced_topological_skeleton(m, P::merge_parts(false))
+                 : setting == "junctions" ? RS::enhanced_topological_skeleton(m, P::junction_boundaries(true))
                  : f[0] == "events"
                    ? RS::enhanced_topological_skeleton(
                        m, P::merge_rule(RS::Merge_rule::events).minimum_part_area(std::stod(f.at(1))))

@@ -13,6 +13,9 @@
 #include "mesh_transforms.h"
 #include "shape_scores.h"
 
+// The Hamming distance of the Princeton measures (benchmark code).
+#include "../benchmark/segmentation_metrics.h"
+
 #include <Reeb_skeleton/affine_invariant_skeleton.h>
 #include <Reeb_skeleton/enhanced_topological_skeleton.h>
 #include <Reeb_skeleton/Feature_points/crossed_extrema_feature_points.h>
@@ -619,6 +622,51 @@ TEST_CASE("Merge of parts: cycles = genus and connected parts on random shapes",
       unmerged_nodes += num_vertices(RS::enhanced_topological_skeleton(m, RS::parameters::merge_parts(false)).skeleton);
     }
   CHECK(merged_nodes < unmerged_nodes);
+}
+
+TEST_CASE("Junction boundaries: a star's arms end at their crease, the graph unchanged", "[quality][junctions]")
+{
+  // The sweep joins an arm to the body where the arm's contour meets the
+  // body's, a circle about the tip that reaches into the body; the model's
+  // parts end at the crease.  The move keeps the graph and the part count,
+  // the parts connected, the constrictions between adjacent parts, and it
+  // brings the parts closer to the model's (Hamming distance, summed).
+  double before = 0., after = 0.;
+  for(std::size_t k = 3; k <= 8; ++k) {
+    const T::Meshed_model& mm = model("star", 9000u + std::uint32_t(k), k);
+    const T::Shape_instance s = T::make_clean_instance(mm);
+    const Mesh m = T::soup_to_mesh<Mesh>(s.soup);
+    INFO(k << " arms");
+    const auto plain = RS::enhanced_topological_skeleton(m);
+    const auto moved = RS::enhanced_topological_skeleton(m, RS::parameters::junction_boundaries(true));
+    CHECK(num_vertices(moved.skeleton) == num_vertices(plain.skeleton));
+    CHECK(num_edges(moved.skeleton) == num_edges(plain.skeleton));
+    CHECK(long(RS::number_of_independent_cycles(moved.skeleton)) == s.truth.genus);
+    CHECK(RS::leaves(moved.skeleton).size() == RS::leaves(plain.skeleton).size());
+    const T::Part_connectivity faces = T::part_connectivity(s.soup, moved.face_node);
+    CHECK(faces.split_labels == 0);
+    CHECK(faces.labels == num_vertices(moved.skeleton));
+    CHECK(T::vertex_part_connectivity(s.soup, moved.vertex_node).split_labels == 0);
+    CHECK(moved.constrictions.size() == plain.constrictions.size());
+    for(const auto& c : moved.constrictions) CHECK(edge(c.node_before, c.node_after, moved.skeleton).second);
+    // Some vertices change part, and only between a leaf and its neighbour.
+    std::size_t changed = 0;
+    for(std::size_t v = 0; v < plain.vertex_node.size(); ++v) {
+      if(plain.vertex_node[v] == moved.vertex_node[v]) continue;
+      ++changed;
+      const bool leaf_a = degree(plain.vertex_node[v], plain.skeleton) == 1;
+      const bool leaf_b = degree(moved.vertex_node[v], moved.skeleton) == 1;
+      CHECK(leaf_a != leaf_b);
+    }
+    CHECK(changed > 0);
+    const double hp = RS::hamming_distance(m, plain.face_node, s.face_part).distance;
+    const double hm = RS::hamming_distance(m, moved.face_node, s.face_part).distance;
+    INFO("Hamming distance " << hp << " -> " << hm);
+    CHECK(hm < hp + 0.02);
+    before += hp, after += hm;
+  }
+  INFO("summed Hamming distance " << before << " -> " << after);
+  CHECK(after < 0.75 * before);
 }
 
 TEST_CASE("Merge of parts: invariant under re-ordering of vertices and faces", "[quality][merge][invariance]")

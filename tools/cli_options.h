@@ -66,6 +66,7 @@ struct Options
   std::string tailor_measure;                  // Tailor angles: centroid | length (empty: the region rule's)
   bool connected_parts = true;                 // --connected-parts / --no-connected-parts
   bool merge_parts = true;                     // --merge-parts / --no-merge-parts
+  bool junction_boundaries = false;            // --junction-boundaries
   double minimum_part_area = 0.05;             // --minimum-part-area
   std::string merge_rule = "branches";         // --merge-rule branches | events
   std::string json, segmentation, ply, polylines, concavity;
@@ -268,6 +269,10 @@ inline void add_options(CLI::App& app, Options& o)
     ->group(method);
   app.add_flag_callback("--no-merge-parts", [&o] { o.merge_parts = false; },
                         "the parts as the graph builder and the refinement made them")->group(method);
+  app.add_flag_callback("--junction-boundaries", [&o] { o.junction_boundaries = true; },
+                        "move each limb's boundary with the body, where it is no constriction, to the deepest "
+                        "concavity near it (the crease; jet-fitted curvature, about 16 us a vertex; off by default)")
+    ->group(method);
   app.add_option("--minimum-part-area", o.minimum_part_area,
                  "with the merge: a part below this fraction of its neighbour's area is merged into it, [0, 1) (0.05)")
     ->check(CLI::Range(0., 1.))->group(method);

@@ -96,6 +96,7 @@ struct Composition
   std::optional<RS::Tailor_measure> measure; ///< Tailor (none: the region rule's)
   bool connected_parts = true;
   bool merge_parts = true;                              ///< merge_parts.h
+  bool junction_boundaries = false;                     ///< junction_boundaries.h
   double minimum_part_area = 0.05;
   RS::Merge_rule merge_rule = RS::Merge_rule::branches;
 
@@ -153,7 +154,8 @@ RS::Skeleton_result<TriangleMesh> run_composition(const TriangleMesh& tm, const 
                        .graph_builder(graph)
                        .distance_policy(std::cref(dist))
                        .refinement_policy(refinement)
-                       .connected_parts(r.connected_parts);
+                       .connected_parts(r.connected_parts)
+                       .junction_boundaries(r.junction_boundaries);
       auto run = [&](const auto& q) {
         if(r.method == "mortara") return RS::affine_invariant_skeleton(tm, q);
         return RS::enhanced_topological_skeleton(tm, q);

@@ -127,6 +127,7 @@ Composition composition_of(const Options& o)
   if(!o.tailor_measure.empty()) c.measure = rule_from_name<RS::Tailor_measure>(o.tailor_measure);
   c.connected_parts = o.connected_parts;
   c.merge_parts = o.merge_parts, c.minimum_part_area = o.minimum_part_area;
+  c.junction_boundaries = o.junction_boundaries;
   c.merge_rule = rule_from_name<RS::Merge_rule>(o.merge_rule);
   if(c.method == "kinematic") {
     // What kinematic_reeb_graph_sequence runs (kinematic_reeb_graph.h): the
@@ -135,7 +136,7 @@ Composition composition_of(const Options& o)
     // the JSON's parameters are those of the run.
     if(!o.was_given("--extrema")) c.extrema = RS::Extrema_rule::literal;
     if(!o.was_given("--extrema-crossing")) c.crossing = RS::Extrema_crossing::epsilon_ball;
-    c.connected_parts = false, c.merge_parts = false;
+    c.connected_parts = false, c.merge_parts = false, c.junction_boundaries = false;
   }
   return c.resolved();
 }
@@ -164,7 +165,8 @@ std::vector<std::string> ignored_options(const Options& o, const Composition& c)
     note("--cutoff", "kinematic refines its boundaries at concavities, not at constrictions");
     note("--concavity", "kinematic refines its boundaries at concavities, not at constrictions");
     note("--constriction-rule", "kinematic refines its boundaries at concavities, not at constrictions");
-    for(const char* option : {"--connected-parts", "--merge-parts", "--minimum-part-area", "--merge-rule"})
+    for(const char* option :
+        {"--connected-parts", "--merge-parts", "--minimum-part-area", "--merge-rule", "--junction-boundaries"})
       note(option, "kinematic labels each frame's regions as its interval graph gives them");
   }
   if(!c.refine && c.method != "kinematic") {

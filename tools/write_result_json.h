@@ -116,6 +116,7 @@ Json result_json(const Mesh_summary& summary, const Composition& c, const Option
     {"tailor_measure", rule_name(RS::Curvature_region_features<>({}, std::nullopt, c.regions, c.measure).measure())},
     {"connected_parts", c.connected_parts},
     {"merge_parts", c.merge_parts},
+    {"junction_boundaries", c.junction_boundaries},
     {"minimum_part_area", c.minimum_part_area},
     {"merge_rule", rule_name(c.merge_rule)}};
 

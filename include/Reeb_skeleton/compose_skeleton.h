@@ -15,6 +15,7 @@
 #include <Reeb_skeleton/Indexed_mesh.h>
 #include <Reeb_skeleton/Mapping/Mapping.h>
 #include <Reeb_skeleton/Segmentation/connected_parts.h>
+#include <Reeb_skeleton/Segmentation/junction_boundaries.h>
 #include <Reeb_skeleton/Segmentation/merge_parts.h>
 #include <Reeb_skeleton/Skeleton_result.h>
 #include <Reeb_skeleton/Sweep/Region_graph.h>
@@ -228,6 +229,14 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
     throw Bad_input(Input_problem::invalid_parameter, "minimum_part_area, merge_rule, merge_continuation_ratio and "
                                                       "merge_measure are used by the merge of parts only, which is off "
                                                       "(merge_parts(false))");
+  // Limbs cut at their crease rather than where the sweep joined them (junction_boundaries.h).
+  if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::junction_boundaries), false)) {
+    std::vector<std::pair<Index, Index> > cuts;
+    for(const auto& c : r.constrictions) cuts.emplace_back(Index(c.node_before), Index(c.node_after));
+    const std::vector<double> kmin =
+      Principal_curvatures<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_minimum_values();
+    move_junction_boundaries(mesh.arrays(), m.function, kmin, g, cuts, concave_boundary_options(np));
+  }
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
   assign_face_nodes(mesh, g, r);

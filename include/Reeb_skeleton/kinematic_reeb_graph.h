@@ -61,21 +61,6 @@ Extrema_crossing kinematic_extrema_crossing(const NamedParameters& np)
                                       Extrema_crossing::epsilon_ball);
 }
 
-/// The boundary refinement named by `np`: `refinement_policy(np)`, or
-/// `Concave_boundary_refinement` with `boundary_window`, `boundary_levels`,
-/// `boundary_smoothing`, switched by `refine_boundaries` (default true).
-template <class NamedParameters>
-Concave_boundary_options concave_boundary_options(const NamedParameters& np)
-{
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  Concave_boundary_options o;
-  o.window = choose_parameter(get_parameter(np, internal_np::boundary_window), o.window);
-  o.levels = choose_parameter(get_parameter(np, internal_np::boundary_levels), o.levels);
-  o.smoothing = choose_parameter(get_parameter(np, internal_np::boundary_smoothing), o.smoothing);
-  return o;
-}
-
 template <class NamedParameters>
 void reject_kinematic_conflicts()
 {

@@ -109,6 +109,7 @@
   X(merge_rule_t, merge_rule, merge_rule)                                         \
   X(merge_continuation_ratio_t, merge_continuation_ratio, merge_continuation_ratio) \
   X(merge_measure_t, merge_measure, merge_measure)                                \
+  X(junction_boundaries_t, junction_boundaries, junction_boundaries)              \
   X(tailor_sampling_t, tailor_sampling, tailor_sampling)                          \
   X(tailor_measure_t, tailor_measure, tailor_measure)                             \
   X(feature_region_rule_t, feature_region_rule, feature_region_rule)

@@ -4,13 +4,16 @@
 #ifndef REEB_SKELETON_REFINEMENT_CONCAVE_BOUNDARY_OPTIONS_H
 #define REEB_SKELETON_REFINEMENT_CONCAVE_BOUNDARY_OPTIONS_H
 
+#include <Reeb_skeleton/parameters.h>
+
 #include <cstddef>
 
 namespace Reeb_skeleton {
 
 /// \ingroup PkgReebSkeletonRefinement
 /// Options of the boundary refinement of the kinematic Reeb graph
-/// (`Concave_boundary_refinement`, SPEC 3.6).
+/// (`Concave_boundary_refinement`, SPEC 3.6), and of the junction
+/// boundaries of the skeletons (`move_junction_boundaries()`).
 struct Concave_boundary_options
 {
   /// How far a boundary may move, as a fraction of the function extent of
@@ -26,6 +29,23 @@ struct Concave_boundary_options
   double smoothing = 0.05;
 };
 
+namespace internal {
+
+/// The options with `boundary_window`, `boundary_levels` and
+/// `boundary_smoothing` from `np`.
+template <class NamedParameters>
+Concave_boundary_options concave_boundary_options(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Concave_boundary_options o;
+  o.window = choose_parameter(get_parameter(np, internal_np::boundary_window), o.window);
+  o.levels = choose_parameter(get_parameter(np, internal_np::boundary_levels), o.levels);
+  o.smoothing = choose_parameter(get_parameter(np, internal_np::boundary_smoothing), o.smoothing);
+  return o;
+}
+
+} // namespace internal
 } // namespace Reeb_skeleton
 
 #endif // REEB_SKELETON_REFINEMENT_CONCAVE_BOUNDARY_OPTIONS_H
