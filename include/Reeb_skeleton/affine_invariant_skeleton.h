@@ -108,7 +108,8 @@ make_fixed_feature_points(const VertexRange& points)
 ///   \cgalParamNBegin{merge_measure} \cgalParamDescription{how the merge of parts measures parts and
 ///     boundaries, a `Part_measure`: by vertex and edge counts, so that an affine map changes no merge, as it
 ///     changes no ring} \cgalParamDefault{`Part_measure::combinatorial`} \cgalParamNEnd
-///   \cgalParamNBegin{connected_parts, merge_parts, minimum_part_area, merge_rule, merge_continuation_ratio}
+///   \cgalParamNBegin{connected_parts, merge_parts, minimum_part_area, merge_rule, merge_continuation_ratio,
+///     junction_boundaries}
 ///     \cgalParamDescription{as in `compose_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_policy, mapping_policy, vertex_function_map, vertex_point_map, geom_traits, progress}
 ///     \cgalParamDescription{as in `enhanced_topological_skeleton()`} \cgalParamNEnd

@@ -295,6 +295,10 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///   \cgalParamNBegin{merge_measure} \cgalParamDescription{with `merge_parts`: a `Part_measure`, areas and edge
 ///     lengths (`geometric`) or vertex and edge counts (`combinatorial`, unchanged by affine maps)}
 ///     \cgalParamDefault{`Part_measure::geometric`; `combinatorial` in `affine_invariant_skeleton()`} \cgalParamNEnd
+///   \cgalParamNBegin{junction_boundaries} \cgalParamDescription{`true`: after the merge, each leaf's boundary
+///     with its neighbour, unless a constriction, moves to the level curve near it through the deepest concavity
+///     (`move_junction_boundaries()`, with `boundary_window`, `boundary_levels`, `boundary_smoothing`; jet-fitted
+///     curvature, about 16 us a vertex)} \cgalParamDefault{`false`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

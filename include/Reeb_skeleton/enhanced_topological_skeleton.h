@@ -61,6 +61,8 @@ namespace Reeb_skeleton {
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDescription{reads the coordinates} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
 ///   \cgalParamNBegin{progress} \cgalParamDescription{a `Progress_callback`} \cgalParamNEnd
+///   \cgalParamNBegin{connected_parts, merge_parts, minimum_part_area, merge_rule, merge_continuation_ratio,
+///     merge_measure, junction_boundaries} \cgalParamDescription{as in `compose_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map, face_node_map, vertex_function_output_map, feature_points_output_iterator}
 ///     \cgalParamDescription{outputs, see `compose_skeleton()`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
