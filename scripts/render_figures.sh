@@ -48,6 +48,9 @@ for method in "${methods[@]}"; do
       figure tierny_horse "$shared/articulated/horse_cyberware.off" 90 10 --method tierny
       figure tierny_hand "$shared/articulated/hand_closed.off" 0 0 --method tierny
       figure tierny_genus3 "$shared/topology/genus3.off" 0 60 --method tierny
+      # The Princeton teddy without and with the limbs' boundaries at their creases.
+      figure tierny_teddy "$shared/segmentation/off/161.off" 0 0 --method tierny
+      figure tierny_teddy_junctions "$shared/segmentation/off/161.off" 0 0 --method tierny --junction-boundaries
       ;;
     mortara)
       figure mortara_cat "$root/data/cat.off" 30 15 --method mortara
