@@ -460,6 +460,14 @@ TEST_CASE("Invariance: similarity and mesh type leave the answers unchanged", "[
     CHECK(rp.vertex_node == rc.vertex_node);
     const auto ap = RS::affine_invariant_skeleton(p);
     CHECK(ap.face_node == ac.face_node);
+
+    // And so do the junction boundaries (the jet fitting and the levels are
+    // computed on the normalised arrays).
+    const auto jc = RS::enhanced_topological_skeleton(mc, RS::parameters::junction_boundaries(true));
+    const auto jm = RS::enhanced_topological_skeleton(mm, RS::parameters::junction_boundaries(true));
+    CHECK(jc.face_node == jm.face_node);
+    CHECK(RS::enhanced_topological_skeleton(p, RS::parameters::junction_boundaries(true)).face_node == jc.face_node);
+    CHECK(jc.face_node != rc.face_node);
   }
 }
 
