@@ -19,7 +19,9 @@
 //   parts, wall clock of the call) / (CGAL's OFF reader into a Surface_mesh +
 //   one single-source edge Dijkstra over the package's arrays), all measured
 //   in the same run; "literal_refined_over_cgal_read_dijkstra" the same with
-//   the paper's rules (1-ring extrema, concavity minima, the sweep's regions).
+//   the paper's rules (1-ring extrema, concavity minima, the sweep's regions),
+//   "junctions_refined_over_cgal_read_dijkstra" the defaults with
+//   junction_boundaries(true).
 // `--stars-only` skips the shared collection.
 // Single-threaded: every figure is one core.  Below 200k vertices every time
 // (the read too) is the best of three runs, above it of one; `--runs N`
@@ -227,19 +229,24 @@ void benchmark(const std::string& name, const std::string& path)
                                                   .constriction_rule(RS::Constriction_rule::concavity)
                                                   .connected_parts(false));
   });
+  const double junctions_wall =
+    read + wall("junctions_", [&] { return RS::enhanced_topological_skeleton(m, P::junction_boundaries(true)); });
   line(name, m, "refined_pipeline", refined_wall);
   line(name, m, "literal_refined_pipeline", literal_wall);
+  line(name, m, "junctions_refined_pipeline", junctions_wall);
   const double goal_baseline = cgal_read + one_dijkstra;
 
   const double n = double(num_vertices(m));
   std::printf("{\"bench\":\"pipeline_summary\",\"mesh\":\"%s\",\"V\":%zu,\"F\":%zu,\"sweep_over_dijkstra\":%.3f,"
               "\"refinement_over_sweep\":%.3f,\"curvature_over_sweep\":%.3f,\"pipeline_seconds\":%.4f,"
               "\"pipeline_per_nlogn_ns\":%.3f,\"compute_per_nlogn_ns\":%.3f,\"bgl_over_array_dijkstra\":%.3f,"
-              "\"refined_over_cgal_read_dijkstra\":%s,\"literal_refined_over_cgal_read_dijkstra\":%s}\n",
+              "\"refined_over_cgal_read_dijkstra\":%s,\"literal_refined_over_cgal_read_dijkstra\":%s,"
+              "\"junctions_refined_over_cgal_read_dijkstra\":%s}\n",
               name.c_str(), std::size_t(num_vertices(m)), std::size_t(num_faces(m)), sweep_graph / dijkstra,
               refinement / stage(plain.timings, "sweep"), curvature / stage(plain.timings, "sweep"), pipeline,
               1e9 * pipeline / (n * std::log2(n)), 1e9 * (pipeline - read) / (n * std::log2(n)), bgl / dijkstra,
-              json_ratio(refined_wall, goal_baseline).c_str(), json_ratio(literal_wall, goal_baseline).c_str());
+              json_ratio(refined_wall, goal_baseline).c_str(), json_ratio(literal_wall, goal_baseline).c_str(),
+              json_ratio(junctions_wall, goal_baseline).c_str());
   std::fflush(stdout);
 }
 

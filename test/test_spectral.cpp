@@ -546,7 +546,8 @@ TEST_CASE("Diffusion_distance: similarity invariance, and little change from k =
   CHECK(d200.t1(0) == Approx(d.t1(0)).epsilon(1e-9));
 }
 
-TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orientation", "[spectral][curvature]")
+TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orientation; on demand the same",
+          "[spectral][curvature]")
 {
   {
     RT::Soup s = jittered_sphere(16, 0.2, 1);
@@ -568,6 +569,12 @@ TEST_CASE("Principal curvatures: sphere, torus inside and outside, either orient
     std::vector<double> kmin(num_vertices(m));
     k(boost::make_iterator_property_map(kmin.begin(), get(CGAL::vertex_index, m)));
     CHECK(kmin == k.minimum_values());
+    // Fitted on demand, in any order and asked twice: the same bits.
+    const RS::internal::Minimum_curvature_on_demand on_demand(k.arrays());
+    std::size_t same = 0;
+    for(std::size_t pass = 0; pass < 2; ++pass)
+      for(std::size_t v = kmin.size(); v-- > 0;) same += on_demand(RS::Index(v)) == k.normalised_minimum_values()[v];
+    CHECK(same == 2 * kmin.size());
     for(std::size_t i = 0; i < n_major; i += 5) {
       const std::size_t outer = i * n_minor, inner = i * n_minor + n_minor / 2; // v = 0 and v = pi
       INFO("reversed " << reversed);

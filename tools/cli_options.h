@@ -271,7 +271,7 @@ inline void add_options(CLI::App& app, Options& o)
                         "the parts as the graph builder and the refinement made them")->group(method);
   app.add_flag_callback("--junction-boundaries", [&o] { o.junction_boundaries = true; },
                         "move each limb's boundary with the body, where it is no constriction, to the deepest "
-                        "concavity near it (the crease; jet-fitted curvature, about 16 us a vertex; off by default)")
+                        "concavity near it (the crease; curvature jet-fitted where the candidate curves cross; off by default)")
     ->group(method);
   app.add_option("--minimum-part-area", o.minimum_part_area,
                  "with the merge: a part below this fraction of its neighbour's area is merged into it, [0, 1) (0.05)")

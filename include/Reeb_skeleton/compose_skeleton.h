@@ -233,9 +233,9 @@ Skeleton_result<TriangleMesh> compose_on(const Indexed_mesh<TriangleMesh>& mesh,
   if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::junction_boundaries), false)) {
     std::vector<std::pair<Index, Index> > cuts;
     for(const auto& c : r.constrictions) cuts.emplace_back(Index(c.node_before), Index(c.node_after));
-    const std::vector<double> kmin =
-      Principal_curvatures<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_minimum_values();
-    move_junction_boundaries(mesh.arrays(), m.function, kmin, g, cuts, concave_boundary_options(np));
+    timer.done("parts");
+    move_junction_boundaries(mesh.arrays(), m.function, g, cuts, concave_boundary_options(np));
+    timer.done("junction_boundaries");
   }
   region_graph_to_skeleton(mesh, g, r.skeleton);
   r.vertex_node.assign(g.owner.begin(), g.owner.end());
@@ -297,8 +297,9 @@ Skeleton_result<TriangleMesh> with_checked_mesh(const TriangleMesh& tm, const Na
 ///     \cgalParamDefault{`Part_measure::geometric`; `combinatorial` in `affine_invariant_skeleton()`} \cgalParamNEnd
 ///   \cgalParamNBegin{junction_boundaries} \cgalParamDescription{`true`: after the merge, each leaf's boundary
 ///     with its neighbour, unless a constriction, moves to the level curve near it through the deepest concavity
-///     (`move_junction_boundaries()`, with `boundary_window`, `boundary_levels`, `boundary_smoothing`; jet-fitted
-///     curvature, about 16 us a vertex)} \cgalParamDefault{`false`} \cgalParamNEnd
+///     (`move_junction_boundaries()`, with `boundary_window`, `boundary_levels`, `boundary_smoothing`; curvature
+///     jet-fitted at the vertices the candidate curves cross; timings `parts` and `junction_boundaries`)}
+///     \cgalParamDefault{`false`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_node_map} \cgalParamDescription{a writable vertex property map of `std::size_t`
 ///     that receives the node of every vertex} \cgalParamNEnd
 ///   \cgalParamNBegin{face_node_map} \cgalParamDescription{a writable face property map of `std::size_t`

@@ -10,7 +10,6 @@
 #ifndef REEB_SKELETON_KINEMATIC_REEB_GRAPH_H
 #define REEB_SKELETON_KINEMATIC_REEB_GRAPH_H
 
-#include <Reeb_skeleton/Curvature/Principal_curvatures.h>
 #include <Reeb_skeleton/Distance/Diffusion_distance.h>
 #include <Reeb_skeleton/Feature_points/feature_point_policies.h>
 #include <Reeb_skeleton/Mapping/Mean_diffusion_eccentricity.h>
@@ -22,6 +21,7 @@
 #include <Reeb_skeleton/compose_skeleton.h>
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/compose_method.h>
+#include <Reeb_skeleton/internal/Vertex_jet_fitting.h>
 #include <Reeb_skeleton/parameters.h>
 
 #include <algorithm>
@@ -120,24 +120,6 @@ std::vector<std::array<Index, 3> > canonical_faces(const Indexed_mesh<TriangleMe
   std::sort(out.begin(), out.end());
   return out;
 }
-
-/// A `RefinementPolicy` that runs a `Concave_boundary_refinement` with K_min
-/// given per vertex (the sequence computes it once per frame).
-struct Given_kmin_refinement
-{
-  const Concave_boundary_refinement<>* refinement; // null: no refinement
-  const std::vector<double>* kmin;
-
-  template <class TriangleMesh>
-  Sweep_request request(const Indexed_mesh<TriangleMesh>&) const { return Sweep_request(); }
-
-  template <class TriangleMesh, class Result>
-  void operator()(const Indexed_mesh<TriangleMesh>& mesh, const Mapping& m, Region_graph& g, Result&) const
-  {
-    if(refinement) refinement->refine(mesh.arrays(), m.function, *kmin, g);
-  }
-};
-
 
 /// The skeleton, the vertex and face maps of a result from its region graph.
 template <class TriangleMesh>
@@ -499,10 +481,10 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
 
   // Pass 1, per frame: eigenpairs, diffusion distance, its own feature
   // points, and how far every vertex is from them (in units of the frame's
-  // diameter), K_min.
+  // diameter).
   std::vector<std::unique_ptr<const Diffusion_distance<TriangleMesh> > > diffusion(nf);
   std::vector<std::vector<Index> > own_points(nf);
-  std::vector<std::vector<double> > near_own(nf), kmin(nf);
+  std::vector<std::vector<double> > near_own(nf);
   for(std::size_t f = 0; f < nf; ++f) {
     Skeleton_result<TriangleMesh>& r = out.frames[f];
     internal::Stage_timer timer(r.timings, progress);
@@ -521,8 +503,6 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
     for(std::size_t v = 0; v < n; ++v)
       near_own[f][v] = diameter[component[v]] > 0. ? to_points[v] / diameter[component[v]] : 0.;
     timer.done("feature_points");
-    kmin[f] = Principal_curvatures<TriangleMesh>(*frame[f], mesh[f]->shared_arrays(), rings).normalised_minimum_values();
-    timer.done("curvature");
     if(progress) progress("frames", 0.5 * double(f + 1) / double(nf));
   }
 
@@ -534,12 +514,27 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
 
   // Pass 2: mu of every frame on the kinematic feature points; their mean.
   std::vector<std::vector<double> > mu(nf);
-  std::vector<double> mean_mu(n, 0.), mean_kmin(n, 0.);
+  std::vector<double> mean_mu(n, 0.);
   for(std::size_t f = 0; f < nf; ++f) {
     const internal::Checked_distance<Diffusion_distance<TriangleMesh> > d{*diffusion[f], n};
     mu[f] = mapping(*mesh[f], d, points).function;
-    for(std::size_t v = 0; v < n; ++v) mean_mu[v] += mu[f][v] / double(nf), mean_kmin[v] += kmin[f][v] / double(nf);
+    for(std::size_t v = 0; v < n; ++v) mean_mu[v] += mu[f][v] / double(nf);
   }
+  // The mean K_min over the frames (jet fitting), at the vertices the
+  // boundary refinement asks for only.
+  std::vector<std::unique_ptr<const internal::Minimum_curvature_on_demand> > frame_kmin;
+  for(std::size_t f = 0; f < nf; ++f)
+    frame_kmin.emplace_back(new internal::Minimum_curvature_on_demand(mesh[f]->arrays(), rings));
+  std::vector<double> mean_kmin_value(n, 0.);
+  std::vector<char> mean_kmin_known(n, 0);
+  auto mean_kmin = [&](Index v) {
+    const std::size_t i = std::size_t(v);
+    if(!mean_kmin_known[i]) {
+      for(std::size_t f = 0; f < nf; ++f) mean_kmin_value[i] += (*frame_kmin[f])(v) / double(nf);
+      mean_kmin_known[i] = 1;
+    }
+    return mean_kmin_value[i];
+  };
 
   // The sequence-wide segmentation, on the first frame: its interval
   // boundaries are the ones every frame is cut at.

@@ -69,7 +69,7 @@ private:
     const Mesh_arrays& a = this->arrays();
     const Triangle_arrays& t = this->triangles();
     const Vertex_geometry g = vertex_geometry(a, t);
-    const std::vector<signed char> sign = outward_signs(a, t);
+    const std::vector<signed char> sign = outward_signs(a);
     const index n = t.number_of_vertices;
     h_.assign(n, 0.);
     for(index v = 0; v < n; ++v) {

@@ -11,10 +11,9 @@
 
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Curvature_policy_base.h>
+#include <Reeb_skeleton/internal/Vertex_jet_fitting.h>
 #include <Reeb_skeleton/parameters.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <memory>
@@ -48,14 +47,14 @@ class Principal_curvatures : public internal::Curvature_policy_base<TriangleMesh
 public:
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Principal_curvatures(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
-    : Base(tm, np)
+    : Base(tm, np, typename Base::Without_triangles())
   {
     compute(parameters::choose_parameter(parameters::get_parameter(np, internal_np::jet_fitting_rings), 2));
   }
 
   /// Reuses arrays already built from `tm` with its default vertex index map.
   Principal_curvatures(const TriangleMesh& tm, std::shared_ptr<const Mesh_arrays> arrays, int rings = 2)
-    : Base(tm, std::move(arrays))
+    : Base(tm, std::move(arrays), typename Base::Without_triangles())
   {
     compute(rings);
   }
@@ -77,53 +76,20 @@ public:
 private:
   void compute(int rings)
   {
-    if(rings < 1)
-      throw Bad_input(Input_problem::invalid_parameter, "jet_fitting_rings must be >= 1, got " + std::to_string(rings));
-    typedef CGAL::Simple_cartesian<double> K;
-    typedef CGAL::Monge_via_jet_fitting<K> Fitting;
     const Mesh_arrays& a = this->arrays();
-    const internal::Triangle_arrays& t = this->triangles();
-    const internal::Vertex_geometry g = internal::vertex_geometry(a, t);
-    const std::vector<signed char> sign = internal::outward_signs(a, t);
+    const internal::Vertex_jet_fitting fit(a, rings);
     const index n = a.number_of_real_vertices;
     min_.assign(n, 0.);
     max_.assign(n, 0.);
     min_normalised_.assign(n, 0.);
-
-    std::vector<int> seen(n, -1);
-    std::vector<index> ring;
-    std::vector<K::Point_3> points;
-    Fitting fitting;
     for(index v = 0; v < n; ++v) {
-      // Breadth-first rings from v, in rotation order.
-      ring.assign(1, v);
-      seen[v] = v;
-      std::size_t begin = 0;
-      for(int r = 0; r < 8 && (r < rings || ring.size() < 10); ++r) {
-        const std::size_t end = ring.size();
-        for(std::size_t i = begin; i < end; ++i)
-          for(const index* h = a.out_halfedges_begin(ring[i]); h != a.out_halfedges_end(ring[i]); ++h) {
-            const index u = a.target[*h];
-            if(a.is_virtual(u) || seen[u] == v) continue;
-            seen[u] = v;
-            ring.push_back(u);
-          }
-        if(ring.size() == end) break; // the whole component
-        begin = end;
-      }
-      if(ring.size() < 6) continue; // too few points for a quadric: 0
-      points.clear();
-      for(index u : ring) points.emplace_back(a.point[u][0], a.point[u][1], a.point[u][2]);
-      typename Fitting::Monge_form m = fitting(points.begin(), points.end(), 2, 2);
-      // Inward normal: CGAL's z = (k1 x^2 + k2 y^2) / 2 along it is positive
-      // on a sphere.
-      const double o = -double(sign[v]);
-      m.comply_wrt_given_normal(K::Vector_3(o * g.normal[v][0], o * g.normal[v][1], o * g.normal[v][2]));
+      double kmax, kmin;
+      fit(v, kmax, kmin);
       // The points are normalised (Mesh_arrays::scale): curvatures, 1/length,
       // go back to the input's unit times the scale.
-      max_[v] = m.principal_curvatures(0) * a.scale;
-      min_normalised_[v] = m.principal_curvatures(1);
-      min_[v] = min_normalised_[v] * a.scale;
+      max_[v] = kmax * a.scale;
+      min_normalised_[v] = kmin;
+      min_[v] = kmin * a.scale;
     }
   }
 

@@ -783,7 +783,7 @@ private:
     for(double r : relative_) radii_.push_back(r * reference_);
     edge_length_ = internal::mean_edge_length(this->arrays());
     const internal::Vertex_geometry g = internal::vertex_geometry(this->arrays(), this->triangles());
-    const std::vector<signed char> sign = internal::outward_signs(this->arrays(), this->triangles());
+    const std::vector<signed char> sign = internal::outward_signs(this->arrays());
     normal_.resize(g.normal.size());
     for(std::size_t v = 0; v < g.normal.size(); ++v) normal_[v] = internal::operator*(double(sign[v]), internal::normalized(g.normal[v]));
   }

@@ -7,7 +7,6 @@
 #ifndef REEB_SKELETON_REFINEMENT_CONCAVE_BOUNDARY_REFINEMENT_H
 #define REEB_SKELETON_REFINEMENT_CONCAVE_BOUNDARY_REFINEMENT_H
 
-#include <Reeb_skeleton/Curvature/Principal_curvatures.h>
 #include <Reeb_skeleton/Indexed_mesh.h>
 #include <Reeb_skeleton/Mapping/Mapping.h>
 #include <Reeb_skeleton/Refinement/Concave_boundary_options.h>
@@ -15,6 +14,7 @@
 #include <Reeb_skeleton/Sweep/Region_graph.h>
 #include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Triangle_arrays.h>
+#include <Reeb_skeleton/internal/Vertex_jet_fitting.h>
 
 #include <functional>
 #include <string>
@@ -35,8 +35,9 @@ namespace Reeb_skeleton {
 /// nodes own.  Asks nothing of the sweep.
 ///
 /// \tparam CurvaturePolicy a `VertexCurvaturePolicy` bound to the mesh giving
-/// K_min, kept by reference; `void` (default): `Principal_curvatures` (jet
-/// fitting) on the arrays of the method's `Indexed_mesh`.
+/// K_min, kept by reference; `void` (default): jet fitting as
+/// `Principal_curvatures` does, at the vertices the candidate curves cross
+/// only (the same values there).
 template <class CurvaturePolicy = void>
 class Concave_boundary_refinement
 {
@@ -65,25 +66,45 @@ public:
   template <class TriangleMesh, class Result>
   void operator()(const Indexed_mesh<TriangleMesh>& mesh, const Mapping& m, Region_graph& g, Result&) const
   {
-    std::vector<double> kmin;
     if constexpr(std::is_void<CurvaturePolicy>::value)
-      kmin = Principal_curvatures<TriangleMesh>(mesh.mesh(), mesh.shared_arrays()).normalised_minimum_values();
+      refine(mesh.arrays(), m.function, g);
     else
-      kmin = internal::checked_curvature(mesh, *policy_);
-    refine(mesh.arrays(), m.function, kmin, g);
+      refine(mesh.arrays(), m.function, internal::checked_curvature(mesh, *policy_), g);
   }
 
   /// The same on arrays, with K_min given; returns what each boundary did.
+  /// `kmin(v)` is asked for only at the ends of the edges the candidate
+  /// curves cross, so it may compute K_min on demand.
   /// `forced(lower, upper, step)`, `cost(lower, upper, band, up)`: see
   /// `internal::Concave_boundaries::run()`.
+  std::vector<internal::Boundary_move>
+  refine(const Mesh_arrays& a, const std::vector<double>& f, std::function<double(Index)> kmin, Region_graph& g,
+         std::function<bool(Index, Index, int&)> forced = {},
+         std::function<long(Index, Index, const std::vector<Index>&, bool)> cost = {}) const
+  {
+    internal::Concave_boundaries boundaries(a, f, std::move(kmin), options_);
+    return boundaries.run(g, std::move(forced), std::move(cost));
+  }
+
+  /// The same with K_min per vertex.
   std::vector<internal::Boundary_move>
   refine(const Mesh_arrays& a, const std::vector<double>& f, const std::vector<double>& kmin, Region_graph& g,
          std::function<bool(Index, Index, int&)> forced = {},
          std::function<long(Index, Index, const std::vector<Index>&, bool)> cost = {}) const
   {
-    const internal::Triangle_arrays t = internal::make_triangle_arrays(a);
-    internal::Concave_boundaries boundaries(a, t, f, kmin, options_);
-    return boundaries.run(g, std::move(forced), std::move(cost));
+    return refine(a, f, [&kmin](Index v) { return kmin[std::size_t(v)]; }, g, std::move(forced), std::move(cost));
+  }
+
+  /// The same with K_min jet-fitted as `Principal_curvatures` does (2 rings),
+  /// at the vertices the candidate curves cross only: the same moves as with
+  /// K_min fitted everywhere, at a small share of the cost.
+  std::vector<internal::Boundary_move>
+  refine(const Mesh_arrays& a, const std::vector<double>& f, Region_graph& g,
+         std::function<bool(Index, Index, int&)> forced = {},
+         std::function<long(Index, Index, const std::vector<Index>&, bool)> cost = {}) const
+  {
+    const internal::Minimum_curvature_on_demand kmin(a);
+    return refine(a, f, std::cref(kmin), g, std::move(forced), std::move(cost));
   }
 
 private:

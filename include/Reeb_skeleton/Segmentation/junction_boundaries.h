@@ -13,10 +13,32 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <utility>
 #include <vector>
 
 namespace Reeb_skeleton {
+
+namespace internal {
+
+// The `forced` callback of `Concave_boundaries::run()` that holds every
+// boundary (a forced move of 0 steps) except those between a leaf of `g`
+// and its one neighbour that are not constrictions (`cuts`).
+inline std::function<bool(Index, Index, int&)> hold_all_but_junctions(const Region_graph& g,
+                                                                     std::vector<std::pair<Index, Index> > cuts)
+{
+  std::vector<std::size_t> degree(g.nodes.size(), 0);
+  for(const auto& arc : g.arcs) ++degree[std::size_t(arc.first)], ++degree[std::size_t(arc.second)];
+  return [degree, cuts](Index lower, Index upper, int& step) {
+    step = 0;
+    const bool one_leaf = (degree[std::size_t(lower)] == 1) != (degree[std::size_t(upper)] == 1);
+    const bool is_cut = std::find(cuts.begin(), cuts.end(), std::make_pair(lower, upper)) != cuts.end() ||
+                        std::find(cuts.begin(), cuts.end(), std::make_pair(upper, lower)) != cuts.end();
+    return !one_leaf || is_cut;
+  };
+}
+
+} // namespace internal
 
 /// \ingroup PkgReebSkeletonSegmentation
 /// Moves the boundary between each leaf of the region graph `g` (a part with
@@ -44,18 +66,17 @@ inline void move_junction_boundaries(const Mesh_arrays& a, const std::vector<dou
                                      const std::vector<std::pair<Index, Index> >& cuts,
                                      const Concave_boundary_options& options = Concave_boundary_options())
 {
-  std::vector<std::size_t> degree(g.nodes.size(), 0);
-  for(const auto& arc : g.arcs) ++degree[std::size_t(arc.first)], ++degree[std::size_t(arc.second)];
-  auto is_cut = [&](Index x, Index y) {
-    return std::find(cuts.begin(), cuts.end(), std::make_pair(x, y)) != cuts.end() ||
-           std::find(cuts.begin(), cuts.end(), std::make_pair(y, x)) != cuts.end();
-  };
-  // Every other boundary is held where it is (a forced move of 0 steps).
-  Concave_boundary_refinement<>(options).refine(a, f, kmin, g, [&](Index lower, Index upper, int& step) {
-    step = 0;
-    const bool one_leaf = (degree[std::size_t(lower)] == 1) != (degree[std::size_t(upper)] == 1);
-    return !one_leaf || is_cut(lower, upper);
-  });
+  Concave_boundary_refinement<>(options).refine(a, f, kmin, g, internal::hold_all_but_junctions(g, cuts));
+}
+
+/// The same with K_min jet-fitted (2 rings, as `Principal_curvatures`) at
+/// the vertices the candidate curves cross only: what `compose_skeleton()`
+/// runs with `junction_boundaries(true)`.
+inline void move_junction_boundaries(const Mesh_arrays& a, const std::vector<double>& f, Region_graph& g,
+                                     const std::vector<std::pair<Index, Index> >& cuts,
+                                     const Concave_boundary_options& options = Concave_boundary_options())
+{
+  Concave_boundary_refinement<>(options).refine(a, f, g, internal::hold_all_but_junctions(g, cuts));
 }
 
 } // namespace Reeb_skeleton

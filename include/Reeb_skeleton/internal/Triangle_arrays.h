@@ -239,25 +239,29 @@ inline Defects_and_areas angle_defects_and_areas(const Mesh_arrays& a)
 /// solid; +1 on open components, whose only orientation is the faces' one.
 /// Why: "convex" is a property of the solid; a mesh stored inside out (the
 /// Cyberware horse is) must not turn its tips into pits.
-inline std::vector<signed char> outward_signs(const Mesh_arrays& a, const Triangle_arrays& t)
+inline std::vector<signed char> outward_signs(const Mesh_arrays& a)
 {
   typedef Mesh_arrays::index index;
   std::vector<index> component;
   const index nc = connected_components(a, component);
   std::vector<char> closed(nc, 1);
   std::vector<index> origin(nc, -1);
-  for(index v = 0; v < t.number_of_vertices; ++v) {
-    if(t.on_boundary[v]) closed[component[v]] = 0;
+  const index n = a.number_of_real_vertices;
+  for(index v = 0; v < n; ++v) {
+    if(on_boundary(a, v)) closed[component[v]] = 0;
     if(origin[component[v]] == -1) origin[component[v]] = v;
   }
+  // Every real face once, from its smallest vertex, counter-clockwise.
   std::vector<double> volume(nc, 0.);
-  for(index f = 0; f < t.number_of_faces(); ++f) {
-    const index c = component[t.vertex[f][0]];
-    const Vec3& o = a.point[origin[c]];
-    volume[c] += dot(a.point[t.vertex[f][0]] - o, cross(a.point[t.vertex[f][1]] - o, a.point[t.vertex[f][2]] - o));
-  }
-  std::vector<signed char> sign(t.number_of_vertices, 1);
-  for(index v = 0; v < t.number_of_vertices; ++v)
+  for(index v = 0; v < n; ++v)
+    for(const index* h = a.out_halfedges_begin(v); h != a.out_halfedges_end(v); ++h) {
+      const index q = a.target[*h], r = a.target[a.next[*h]];
+      if(a.is_virtual(q) || a.is_virtual(r) || q < v || r < v) continue;
+      const Vec3& o = a.point[origin[component[v]]];
+      volume[component[v]] += dot(a.point[v] - o, cross(a.point[q] - o, a.point[r] - o));
+    }
+  std::vector<signed char> sign(n, 1);
+  for(index v = 0; v < n; ++v)
     if(closed[component[v]] && volume[component[v]] < 0.) sign[v] = -1;
   return sign;
 }

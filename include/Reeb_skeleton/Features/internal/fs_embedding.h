@@ -116,7 +116,7 @@ inline std::vector<Vec3> vertex_normals_at_scale(const Mesh_arrays& a, const Tri
       }
     }
   }
-  const std::vector<signed char> sign = outward_signs(a, t);
+  const std::vector<signed char> sign = outward_signs(a);
   for(index v = 0; v < n; ++v) normal[v] = double(sign[v]) * normalized(normal[v]);
   return normal;
 }

@@ -54,9 +54,11 @@ class Concave_boundaries
 public:
   typedef Mesh_arrays::index index;
 
-  Concave_boundaries(const Mesh_arrays& a, const Triangle_arrays& t, const std::vector<double>& f,
-                     const std::vector<double>& kmin, const Concave_boundary_options& opt)
-    : a_(a), t_(t), f_(f), k_(kmin), opt_(opt), mark_(a.number_of_real_vertices, 0)
+  /// `kmin(v)`: K_min at vertex v, asked for only at the ends of the edges
+  /// the candidate curves cross (so it may be computed on demand).
+  Concave_boundaries(const Mesh_arrays& a, const std::vector<double>& f, std::function<double(index)> kmin,
+                     const Concave_boundary_options& opt)
+    : a_(a), f_(f), k_(std::move(kmin)), opt_(opt), mark_(a.number_of_real_vertices, 0)
   {}
 
   /// Moves every boundary of `g` in turn (pairs of adjacent nodes, in order
@@ -223,7 +225,8 @@ private:
         Vec3 p;
         for(int q = 0; q < 3; ++q) p[q] = a_.point[x][q] + u * (a_.point[y][q] - a_.point[x][q]);
         pts.push_back(p);
-        kv.push_back(k_[x] + u * (k_[y] - k_[x]));
+        const double kx = k_(x);
+        kv.push_back(kx + u * (k_(y) - kx));
         cx += p[0], cy += p[1], cz += p[2], cn += 1.;
         s = next_crossing(h);
       }
@@ -413,9 +416,8 @@ private:
   }
 
   const Mesh_arrays& a_;
-  const Triangle_arrays& t_;
   const std::vector<double>& f_;
-  const std::vector<double>& k_;
+  std::function<double(index)> k_;
   Concave_boundary_options opt_;
   std::function<bool(index, index, int&)> forced_;
   std::function<long(index, index, const std::vector<index>&, bool)> cost_;
