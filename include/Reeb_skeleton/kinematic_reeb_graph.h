@@ -522,18 +522,14 @@ kinematic_reeb_graph_sequence(const FrameRange& frames, const NamedParameters& n
   }
   // The mean K_min over the frames (jet fitting), at the vertices the
   // boundary refinement asks for only.
-  std::vector<std::unique_ptr<const internal::Minimum_curvature_on_demand> > frame_kmin;
-  for(std::size_t f = 0; f < nf; ++f)
-    frame_kmin.emplace_back(new internal::Minimum_curvature_on_demand(mesh[f]->arrays(), rings));
-  std::vector<double> mean_kmin_value(n, 0.);
-  std::vector<char> mean_kmin_known(n, 0);
+  // Each frame keeps its fits, so the mean is only summed again.
+  std::vector<internal::Minimum_curvature_on_demand> frame_kmin;
+  frame_kmin.reserve(nf);
+  for(std::size_t f = 0; f < nf; ++f) frame_kmin.emplace_back(mesh[f]->arrays(), rings);
   auto mean_kmin = [&](Index v) {
-    const std::size_t i = std::size_t(v);
-    if(!mean_kmin_known[i]) {
-      for(std::size_t f = 0; f < nf; ++f) mean_kmin_value[i] += (*frame_kmin[f])(v) / double(nf);
-      mean_kmin_known[i] = 1;
-    }
-    return mean_kmin_value[i];
+    double k = 0.;
+    for(std::size_t f = 0; f < nf; ++f) k += frame_kmin[f](v) / double(nf);
+    return k;
   };
 
   // The sequence-wide segmentation, on the first frame: its interval

@@ -9,15 +9,11 @@
 #ifndef REEB_SKELETON_CURVATURE_PRINCIPAL_CURVATURES_H
 #define REEB_SKELETON_CURVATURE_PRINCIPAL_CURVATURES_H
 
-#include <Reeb_skeleton/exceptions.h>
 #include <Reeb_skeleton/internal/Curvature_policy_base.h>
 #include <Reeb_skeleton/internal/Vertex_jet_fitting.h>
 #include <Reeb_skeleton/parameters.h>
 
-
-#include <algorithm>
 #include <memory>
-#include <string>
 #include <vector>
 
 namespace Reeb_skeleton {

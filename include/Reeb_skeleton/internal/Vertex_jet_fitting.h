@@ -36,11 +36,11 @@ public:
     : a_(a), rings_(checked_rings(rings)), sign_(outward_signs(a)), seen_(std::size_t(a.number_of_real_vertices), -1)
   {}
 
-  /// K_max >= K_min at `v` in the unit of the arrays; false (and both 0)
-  /// when the neighbourhood holds fewer than 6 points, too few for a quadric.
+  /// K_max >= K_min at `v` in the unit of the arrays; both 0 when the
+  /// neighbourhood holds fewer than 6 points, too few for a quadric.
   /// The neighbourhood: breadth-first rings from v in rotation order,
   /// `rings` of them, more (up to 8) while they hold fewer than 10 points.
-  bool operator()(index v, double& kmax, double& kmin) const
+  void operator()(index v, double& kmax, double& kmin) const
   {
     kmax = kmin = 0.;
     ring_.assign(1, v);
@@ -58,7 +58,7 @@ public:
       if(ring_.size() == end) break; // the whole component
       begin = end;
     }
-    if(ring_.size() < 6) return false;
+    if(ring_.size() < 6) return;
     points_.clear();
     for(index u : ring_) points_.emplace_back(a_.point[u][0], a_.point[u][1], a_.point[u][2]);
     typename Fitting::Monge_form m = fitting_(points_.begin(), points_.end(), 2, 2);
@@ -71,7 +71,6 @@ public:
     m.comply_wrt_given_normal(K::Vector_3(o * normal[0], o * normal[1], o * normal[2]));
     kmax = m.principal_curvatures(0);
     kmin = m.principal_curvatures(1);
-    return true;
   }
 
 private:
